@@ -1,5 +1,12 @@
 # The sljit command-line tool.
-add_library(sljit_cli STATIC cli_options.cpp cmd_check.cpp cmd_ir.cpp cmd_run.cpp grid.cpp run_output.cpp)
-target_link_libraries(sljit_cli PUBLIC sljit_frontend sljit_interp)
+find_package(Threads REQUIRED)
+add_library(sljit_cli STATIC cli_options.cpp cmd_check.cpp cmd_ir.cpp cmd_run.cpp cmd_bench.cpp
+    backends.cpp grid.cpp run_output.cpp)
+target_link_libraries(sljit_cli PUBLIC sljit_frontend sljit_interp Threads::Threads)
+# The x86 JIT backends, when this build has them (jit/ is configured before tools/).
+if(TARGET sljit_x86)
+    target_link_libraries(sljit_cli PUBLIC sljit_x86)
+    target_compile_definitions(sljit_cli PRIVATE SLJIT_HAVE_X86_JIT=1)
+endif()
 add_executable(sljit sljit_main.cpp)
 target_link_libraries(sljit PRIVATE sljit_cli)

@@ -26,5 +26,6 @@ void print_diagnostics(const Compilation& c, bool quiet);
 int cmd_check(int argc, char** argv);
 int cmd_ir(int argc, char** argv);
 int cmd_run(int argc, char** argv);
+int cmd_bench(int argc, char** argv);
 
 } // namespace sljit::cli

@@ -13,6 +13,7 @@ void usage(std::FILE* out) {
                "  check   report the diagnostics of each file; exit 0 when none has errors\n"
                "  ir      print the SSA IR of a shader (--no-opt, --dump-ir=after:PASS)\n"
                "  run     shade a grid of points with the reference interpreter, write CSV\n"
+               "  bench   compile time and shading throughput on every backend (also --bench)\n"
                "\n"
                "options of every command:\n"
                "  -I DIR            search DIR for #include files\n"
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(cmd, "check")) return sljit::cli::cmd_check(argc, argv);
     if (!std::strcmp(cmd, "ir")) return sljit::cli::cmd_ir(argc, argv);
     if (!std::strcmp(cmd, "run")) return sljit::cli::cmd_run(argc, argv);
+    if (!std::strcmp(cmd, "bench") || !std::strcmp(cmd, "--bench"))
+        return sljit::cli::cmd_bench(argc, argv);
     if (!std::strcmp(cmd, "-h") || !std::strcmp(cmd, "--help") || !std::strcmp(cmd, "help")) {
         usage(stdout);
         return 0;

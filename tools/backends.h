@@ -1,0 +1,37 @@
+// The backends a shader can run on from the command line — the reference interpreter in
+// float and double, and the x86 JIT targets this CPU has — behind one small interface, so
+// `sljit run` and `sljit --bench` treat them alike.
+#pragma once
+
+#include "frontend/ir/ir.h"
+#include "jit/interp/interpreter.h"
+#include "sljit/batch.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sljit::cli {
+
+// A shader compiled for one backend. Immutable: run() may be called from several threads.
+class CompiledShader {
+public:
+    virtual ~CompiledShader() = default;
+    // Float backends run a Batch; the double interpreter runs a BatchD. The other form fails.
+    virtual std::vector<std::string> run(Batch& batch, const interp::RunOptions& options) const = 0;
+    virtual std::vector<std::string> run(BatchD& batch, const interp::RunOptions& options) const = 0;
+    virtual bool is_double() const { return false; }
+    virtual bool is_jit() const { return false; }
+    virtual size_t code_size() const { return 0; } // bytes of machine code (JIT only)
+    virtual int spill_count() const { return 0; }  // register-allocator spills (JIT only)
+};
+
+// Every backend name this build knows, in the order --bench reports them.
+std::vector<std::string> backend_names();
+// Whether `name` can run here; when not, `why` says so (unknown name, CPU lacks the target).
+bool backend_available(const std::string& name, std::string& why);
+// Compiles `fn` for the backend; null with messages in `errors` on failure.
+std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, const ir::Function& fn,
+                                                    std::vector<std::string>& errors);
+
+} // namespace sljit::cli

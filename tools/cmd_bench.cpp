@@ -1,0 +1,313 @@
+// `sljit --bench FILE.sl`: compile time (source → IR, IR → machine code) and shading
+// throughput of one shader on every backend that runs here, as a table or JSON.
+#include "tools/backends.h"
+#include "tools/bench/stats.h"
+#include "tools/bench/slices.h"
+#include "tools/cli_options.h"
+#include "tools/grid.h"
+#include "tools/run_output.h"
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+
+namespace sljit::cli {
+
+namespace {
+
+struct BenchArgs {
+    CommonOptions common;
+    std::string shader;
+    GridSize grid{1024, 1024};
+    std::vector<std::string> backends; // empty: every one that runs here
+    std::vector<std::pair<std::string, std::string>> sets;
+    int compile_repeats = 25;
+    int runs = 3;
+    int threads = 1;
+    size_t batch_points = 4096;
+    bool json = false;
+    bool bad = false;
+};
+
+bool parse_size(const std::string& text, size_t lo, size_t hi, size_t& out) {
+    char* end = nullptr;
+    unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || *end || v < lo || v > hi) return false;
+    out = static_cast<size_t>(v);
+    return true;
+}
+
+bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
+    auto& a = *static_cast<BenchArgs*>(ctx);
+    std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+        if (i + 1 >= argc) {
+            std::fprintf(stderr, "sljit --bench: %s needs a value\n", arg.c_str());
+            a.bad = true;
+            return "";
+        }
+        return argv[++i];
+    };
+    auto number = [&](size_t lo, size_t hi, size_t& out) {
+        std::string v = value();
+        if (!a.bad && !parse_size(v, lo, hi, out)) {
+            std::fprintf(stderr, "sljit --bench: %s wants a whole number in [%zu, %zu], not '%s'\n",
+                         arg.c_str(), lo, hi, v.c_str());
+            a.bad = true;
+        }
+    };
+    size_t n = 0;
+    if (arg == "--bench") {
+        // the command itself, when given as `sljit --bench`
+    } else if (arg == "--grid") {
+        std::string g = value();
+        size_t x = g.find('x');
+        size_t w = 0, h = 0;
+        if (!a.bad && (x == std::string::npos || !parse_size(g.substr(0, x), 1, 16384, w) ||
+                       !parse_size(g.substr(x + 1), 1, 16384, h))) {
+            std::fprintf(stderr, "sljit --bench: --grid wants WxH (1..16384 each), not '%s'\n",
+                         g.c_str());
+            a.bad = true;
+        }
+        a.grid = {w, h};
+    } else if (arg == "--backend") {
+        a.backends.push_back(value());
+    } else if (arg == "--shader") {
+        a.shader = value();
+    } else if (arg == "--set") {
+        std::string s = value();
+        size_t eq = s.find('=');
+        if (!a.bad && (eq == std::string::npos || eq == 0)) {
+            std::fprintf(stderr, "sljit --bench: --set wants name=value, not '%s'\n", s.c_str());
+            a.bad = true;
+        } else if (!a.bad) {
+            a.sets.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+        }
+    } else if (arg == "--repeat") {
+        number(1, 100000, n);
+        a.compile_repeats = int(n);
+    } else if (arg == "--runs") {
+        number(1, 1000, n);
+        a.runs = int(n);
+    } else if (arg == "--threads") {
+        number(1, 1024, n);
+        a.threads = int(n);
+    } else if (arg == "--batch") {
+        number(1, size_t(1) << 26, a.batch_points);
+    } else if (arg == "--json") {
+        a.json = true;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+const char* kUsage =
+    "usage: sljit --bench FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
+    "                     [--set name=value]... [--backend NAME]... [--threads N]\n"
+    "                     [--repeat N] [--runs N] [--batch POINTS] [--json]\n";
+
+struct BackendFigures {
+    std::string name;
+    TimingSummary compile_us;       // IR → runnable (machine code for the JIT)
+    double points_per_s = 0;        // single thread, best of the runs
+    double points_per_s_threads = 0; // with --threads (0 when 1)
+    size_t code_bytes = 0;
+    int spills = 0;
+    std::string error;
+};
+
+// Shades every slice once on `threads` threads; returns seconds, or -1 with `error` set.
+template <typename T>
+double shade_slices(const CompiledShader& shader, std::vector<Slice<T>>& slices,
+                    const interp::RunOptions& base, int threads, std::string& error) {
+    std::atomic<size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::vector<std::string> first_errors;
+    auto work = [&]() {
+        interp::RunOptions opts = base;
+        for (size_t k; (k = next.fetch_add(1)) < slices.size();) {
+            opts.first_point_index = static_cast<uint32_t>(slices[k].first);
+            std::vector<std::string> e = shader.run(slices[k].batch, opts);
+            if (!e.empty() && !failed.exchange(true)) first_errors = std::move(e);
+        }
+    };
+    double t0 = now_seconds();
+    if (threads <= 1) {
+        work();
+    } else {
+        std::vector<std::thread> pool;
+        for (int i = 0; i < threads; ++i) pool.emplace_back(work);
+        for (auto& t : pool) t.join();
+    }
+    double t1 = now_seconds();
+    if (failed) {
+        error = first_errors.empty() ? "run failed" : first_errors.front();
+        return -1;
+    }
+    return t1 - t0;
+}
+
+template <typename T>
+void measure_throughput(const CompiledShader& shader, const BenchArgs& a,
+                        const interp::RunOptions& opts, BackendFigures& f) {
+    auto slices = slice_batch(make_grid<T>(a.grid), a.batch_points);
+    double points = double(a.grid.width * a.grid.height);
+    double best = 0;
+    for (int r = 0; r < a.runs && f.error.empty(); ++r) {
+        double s = shade_slices(shader, slices, opts, 1, f.error);
+        if (s > 0) best = std::max(best, points / s);
+    }
+    f.points_per_s = best;
+    if (a.threads > 1 && f.error.empty()) {
+        best = 0;
+        for (int r = 0; r < a.runs && f.error.empty(); ++r) {
+            double s = shade_slices(shader, slices, opts, a.threads, f.error);
+            if (s > 0) best = std::max(best, points / s);
+        }
+        f.points_per_s_threads = best;
+    }
+}
+
+void print_table(const BenchArgs& a, const std::string& file, const TimingSummary& front,
+                 const std::vector<BackendFigures>& figs) {
+    std::printf("%s: %zux%zu grid, batches of %zu points, %d compiles, best of %d runs\n",
+                file.c_str(), a.grid.width, a.grid.height, a.batch_points, a.compile_repeats, a.runs);
+    std::printf("source -> IR: median %.1f us, min %.1f us\n", front.median, front.min);
+    std::printf("%-9s %14s %14s %12s", "backend", "IR->code med", "src->code med", "Mpts/s 1t");
+    if (a.threads > 1) std::printf(" %9s%-3d", "Mpts/s ", a.threads);
+    std::printf(" %10s %6s\n", "code bytes", "spills");
+    for (const BackendFigures& f : figs) {
+        if (!f.error.empty()) {
+            std::printf("%-9s %s\n", f.name.c_str(), f.error.c_str());
+            continue;
+        }
+        std::printf("%-9s %11.1f us %11.1f us %12.3f", f.name.c_str(), f.compile_us.median,
+                    front.median + f.compile_us.median, f.points_per_s * 1e-6);
+        if (a.threads > 1) std::printf(" %12.3f", f.points_per_s_threads * 1e-6);
+        std::printf(" %10zu %6d\n", f.code_bytes, f.spills);
+    }
+}
+
+std::string json_escape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+void print_json(const BenchArgs& a, const std::string& file, const TimingSummary& front,
+                const std::vector<BackendFigures>& figs) {
+    std::printf("{\"shader\": \"%s\", \"grid\": [%zu, %zu], \"batch_points\": %zu, "
+                "\"threads\": %d,\n \"source_to_ir_us\": {\"median\": %.3f, \"min\": %.3f},\n"
+                " \"backends\": [",
+                json_escape(file).c_str(), a.grid.width, a.grid.height, a.batch_points, a.threads,
+                front.median, front.min);
+    for (size_t k = 0; k < figs.size(); ++k) {
+        const BackendFigures& f = figs[k];
+        std::printf("%s\n  {\"name\": \"%s\"", k ? "," : "", f.name.c_str());
+        if (!f.error.empty()) {
+            std::printf(", \"error\": \"%s\"}", json_escape(f.error).c_str());
+            continue;
+        }
+        std::printf(", \"ir_to_code_us\": {\"median\": %.3f, \"min\": %.3f}"
+                    ", \"source_to_code_us\": {\"median\": %.3f, \"min\": %.3f}"
+                    ", \"points_per_s\": %.1f, \"points_per_s_threads\": %.1f"
+                    ", \"code_bytes\": %zu, \"spills\": %d}",
+                    f.compile_us.median, f.compile_us.min, front.median + f.compile_us.median,
+                    front.min + f.compile_us.min, f.points_per_s, f.points_per_s_threads,
+                    f.code_bytes, f.spills);
+    }
+    std::printf("\n]}\n");
+}
+
+} // namespace
+
+int cmd_bench(int argc, char** argv) {
+    BenchArgs a;
+    if (!parse_common(argc, argv, 2, a.common, bench_option, &a) || a.bad) return 2;
+    if (a.common.files.size() != 1) {
+        std::fputs(kUsage, stderr);
+        return 2;
+    }
+    const std::string& file = a.common.files[0];
+
+    // Compile time of the frontend: the whole source → IR path, repeated.
+    std::vector<double> front_us;
+    std::unique_ptr<Compilation> c;
+    for (int r = 0; r < a.compile_repeats; ++r) {
+        double t0 = now_seconds();
+        c = compile_file(file, a.common.compile);
+        front_us.push_back((now_seconds() - t0) * 1e6);
+        if (!c->ok()) break;
+    }
+    print_diagnostics(*c, a.common.quiet);
+    if (!c->ok()) return 1;
+    const ir::Function* fn = nullptr;
+    for (const ir::Function& f : c->module.functions)
+        if (a.shader.empty() ? !fn : f.name == a.shader) fn = &f;
+    if (!fn) {
+        std::fprintf(stderr, "sljit --bench: %s\n",
+                     a.shader.empty() ? "the file defines no shader"
+                                      : ("no shader named '" + a.shader + "' in the file").c_str());
+        return 1;
+    }
+    interp::RunOptions opts;
+    std::string error;
+    for (const auto& [name, text] : a.sets) {
+        interp::ParamValue value;
+        if (!parse_param_value(*fn, name, text, value, error)) {
+            std::fprintf(stderr, "sljit --bench: --set %s: %s\n", name.c_str(), error.c_str());
+            return 2;
+        }
+        opts.params[name] = value;
+    }
+
+    std::vector<std::string> names = a.backends;
+    if (names.empty()) {
+        for (const std::string& n : backend_names())
+            if (backend_available(n, error)) names.push_back(n);
+    }
+    std::vector<BackendFigures> figs;
+    for (const std::string& name : names) {
+        BackendFigures f;
+        f.name = name;
+        std::vector<double> us;
+        std::unique_ptr<CompiledShader> shader;
+        for (int r = 0; r < a.compile_repeats; ++r) {
+            std::vector<std::string> errors;
+            double t0 = now_seconds();
+            shader = compile_for_backend(name, *fn, errors);
+            us.push_back((now_seconds() - t0) * 1e6);
+            if (!shader) {
+                f.error = errors.empty() ? "compile failed" : errors.front();
+                break;
+            }
+        }
+        if (shader) {
+            f.compile_us = summarize(us);
+            f.code_bytes = shader->code_size();
+            f.spills = shader->spill_count();
+            if (shader->is_double()) measure_throughput<double>(*shader, a, opts, f);
+            else measure_throughput<float>(*shader, a, opts, f);
+        }
+        figs.push_back(std::move(f));
+    }
+    TimingSummary front = summarize(front_us);
+    if (a.json) print_json(a, file, front, figs);
+    else print_table(a, file, front, figs);
+    for (const BackendFigures& f : figs)
+        if (!f.error.empty()) return 1;
+    return 0;
+}
+
+} // namespace sljit::cli
