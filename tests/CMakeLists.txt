@@ -8,6 +8,7 @@ file(GLOB_RECURSE SLJIT_UNIT_TESTS CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/tools/*_test.cpp)
 add_executable(sljit_unit_tests ${SLJIT_UNIT_TESTS})
 target_link_libraries(sljit_unit_tests PRIVATE sljit_cli GTest::gtest_main)
+target_compile_definitions(sljit_unit_tests PRIVATE SLJIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sljit_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(filetests)

@@ -1,0 +1,23 @@
+// From command-line settings to the link step: `--set` values become bindings, `--vars`
+// the outputs kept; and the one-line account of what the link left out.
+#pragma once
+
+#include "frontend/link/link.h"
+#include "jit/interp/interpreter.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sljit::cli {
+
+// Bindings from typed parameter values (those `parse_param_value` made). Varying and output
+// parameters are left to the run: the link folds only uniform inputs.
+link::LinkOptions link_options(const ir::Function& fn,
+                               const std::map<std::string, interp::ParamValue>& params,
+                               const std::vector<std::string>* outputs);
+
+// "folded Kd, Ks; dropped Oi; 1 pow as multiplies; 57 -> 40 instructions".
+std::string describe(const link::LinkReport& r);
+
+} // namespace sljit::cli
