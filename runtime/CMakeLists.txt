@@ -15,3 +15,6 @@ if(SLJIT_BUILD_TESTS)
     target_link_libraries(sljit_runtime_ref_tests PRIVATE sljit_runtime_ref GTest::gtest_main)
     gtest_discover_tests(sljit_runtime_ref_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The vectorised kernels the JIT calls (runtime/simd, runtime/ABI.md).
+add_subdirectory(simd)

@@ -1,0 +1,59 @@
+// The integer hash of runtime/ref/hash.h lane by lane, and its lattice rule: float coordinate
+// to (32-bit cell, fraction), bit-exact with the reference. Per-target sources only.
+#pragma once
+
+#include "runtime/simd/vec.h"
+
+namespace sljit::rt::HWY_NAMESPACE {
+
+// ref::mix32 (MurmurHash3's fmix32): vpmulld / mul.4s and shifts, wrapping like uint32.
+inline VU mix32(VU h) {
+    h = hn::Xor(h, hn::ShiftRight<16>(h));
+    h = h * splat_u32(0x85ebca6bu);
+    h = hn::Xor(h, hn::ShiftRight<13>(h));
+    h = h * splat_u32(0xc2b2ae35u);
+    return hn::Xor(h, hn::ShiftRight<16>(h));
+}
+
+inline VU hash_step(VU h, VU coordinate) {
+    return mix32(hn::Xor(h, coordinate));
+}
+
+// ref::unit_from_hash: (h >> 8)·2^-24, exact (24 bits convert exactly, the scale is a power
+// of two).
+inline VF unit_from_hash(VU h) {
+    VI top = hn::BitCast(DI(), hn::ShiftRight<8>(h));
+    return hn::ConvertTo(DF(), top) * splat(1.0f / 16777216.0f);
+}
+
+// ref::wrap32(int64(f)) for an integral, finite f, without 64-bit lanes. Below 2^31 in
+// magnitude the int32 conversion is exact. Above, f is a multiple of ulp(f) ≥ 2^8, so
+// r = f - floor(f·2^-32)·2^32 is f mod 2^32 exactly (a multiple of 2^8 below 2^32 has at most
+// 24 significant bits), and r is converted as an unsigned value. From 2^56 on r is 0, which
+// is also what the reference's clamp to ±2^62 gives.
+inline VU wrap32_of_integral(VF f) {
+    const DI di;
+    const DU du;
+    VU small = hn::BitCast(du, hn::ConvertTo(di, f));
+    VF r = f - hn::Floor(f * splat(0x1p-32f)) * splat(0x1p32f);
+    MF high_bit = r >= splat(0x1p31f);
+    VF low31 = hn::IfThenElse(high_bit, r - splat(0x1p31f), r);
+    VU wide = hn::BitCast(du, hn::ConvertTo(di, low31));
+    wide = hn::Or(wide, hn::IfThenElseZero(to_u32_mask(high_bit), splat_u32(0x80000000u)));
+    return hn::IfThenElse(to_u32_mask(hn::Abs(f) < splat(0x1p31f)), small, wide);
+}
+
+// ref::lattice_coord then wrap32: a non-finite x counts as 0; frac = x - floor(x).
+struct Lattice {
+    VU cell;
+    VF frac;
+    VF floor; // floor(x) as a float, for pnoise's periodic wrap
+};
+
+inline Lattice lattice_coord(VF x) {
+    x = hn::IfThenElseZero(hn::IsFinite(x), x);
+    VF f = hn::Floor(x);
+    return {wrap32_of_integral(f), x - f, f};
+}
+
+} // namespace sljit::rt::HWY_NAMESPACE

@@ -1,0 +1,195 @@
+// noise and pnoise in 1-D to 4-D, float and triple results, W lanes per call: the gradient
+// noise of runtime/ref/noise.cpp with its operations in the same order, so the exact tier is
+// bit-exact. Compiled once per SIMD target.
+#include "runtime/ref/hash.h"
+#include "runtime/simd/families.h"
+#include "runtime/simd/lattice.h"
+#include "runtime/simd/periodic_lattice.h"
+
+namespace sljit::rt::HWY_NAMESPACE {
+namespace {
+
+// 0.5 / max|raw noise| per dimension. ORDER: must equal kHalfRange of runtime/ref/noise.cpp
+// (the bit-exact tests compare against it).
+constexpr float kHalfRange[5] = {0.0f, 1.0f, 0.3308f, 0.4824f, 0.3253f};
+
+// The corners of each lane's cell: wrapped lattice coordinates below and above, and the
+// fraction inside the cell, per dimension.
+template <int D> struct Corners {
+    VU lo[D], hi[D];
+    VF frac[D];
+};
+
+template <int D> Corners<D> plain_corners(const float* in) {
+    Corners<D> c;
+    for (int d = 0; d < D; ++d) {
+        Lattice l = lattice_coord(load_arg(in, d));
+        c.lo[d] = l.cell;
+        c.hi[d] = l.cell + splat_u32(1); // wraps at 2^32, as the reference's does
+        c.frac[d] = l.frac;
+    }
+    return c;
+}
+
+// ref's modulo floor(x) mod floor(p) in int32 lanes, valid while both are below 2^24: the
+// float quotient is then within one of the true one, and one correction each way fixes it.
+// Lanes beyond that (rare: huge periods or coordinates) go through the int64 scalar code.
+inline void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
+    const DI di;
+    VF period = hn::Floor(hn::IfThenElseZero(hn::IsFinite(p), p));
+    MF periodic = period >= splat(1.0f);
+    MF wide = hn::And(periodic, hn::Or(period >= splat(0x1p24f),
+                                       hn::Abs(l.floor) >= splat(0x1p24f)));
+    MF fast = hn::AndNot(wide, periodic);
+    VF pf = hn::IfThenElse(fast, period, splat(1.0f));
+    VF cf = hn::IfThenElseZero(fast, l.floor);
+    VI pi = hn::ConvertTo(di, pf), ci = hn::ConvertTo(di, cf);
+    VI q = hn::ConvertTo(di, hn::Floor(cf / pf));
+    VI r = ci - q * pi;
+    r = hn::IfThenElse(r < hn::Zero(di), r + pi, r);
+    r = hn::IfThenElse(pi > r, r, r - pi);
+    VI next = r + hn::Set(di, 1);
+    next = hn::IfThenZeroElse(next == pi, next);
+    const MU periodic_u = to_u32_mask(periodic);
+    lo = hn::IfThenElse(periodic_u, hn::BitCast(DU(), r), l.cell);
+    hi = hn::IfThenElse(periodic_u, hn::BitCast(DU(), next), l.cell + splat_u32(1));
+    if (hn::AllFalse(DF(), wide)) return;
+
+    constexpr size_t kMax = HWY_MAX_BYTES / sizeof(float);
+    alignas(64) float xs[kMax], ps[kMax];
+    alignas(64) uint32_t los[kMax], his[kMax], wides[kMax];
+    hn::Store(x, DF(), xs);
+    hn::Store(p, DF(), ps);
+    hn::Store(lo, DU(), los);
+    hn::Store(hi, DU(), his);
+    hn::Store(hn::VecFromMask(DU(), to_u32_mask(wide)), DU(), wides);
+    for (size_t i = 0; i < lanes(); ++i)
+        if (wides[i]) periodic_cell_scalar(xs[i], ps[i], &los[i], &his[i]);
+    lo = hn::Load(DU(), los);
+    hi = hn::Load(DU(), his);
+}
+
+template <int D> Corners<D> periodic_corners(const float* in) {
+    Corners<D> c;
+    for (int d = 0; d < D; ++d) {
+        VF x = load_arg(in, d);
+        Lattice l = lattice_coord(x);
+        periodic_cell(x, l, load_arg(in, D + d), c.lo[d], c.hi[d]);
+        c.frac[d] = l.frac;
+    }
+    return c;
+}
+
+// g·d for the corner hash h, the gradient sets of ref/noise.cpp in branch-free form. Products
+// with ±1 and ±2 are exact and zero terms only change the sign of a zero sum, which the final
+// 0.5 + … removes, so the sums round exactly as the reference's table form does.
+template <int D> VF gradient_dot(VU h, const VF (&d)[D]) {
+    if constexpr (D == 1) {
+        // g = (h >> 8)·2^-23 - 1, uniform on [-1, 1) (both steps exact).
+        VF top = hn::ConvertTo(DF(), hn::BitCast(DI(), hn::ShiftRight<8>(h)));
+        VF g = top * splat(0x1p-23f) - splat(1.0f);
+        return g * d[0];
+    } else if constexpr (D == 2) {
+        // (±1, ±2) or (±2, ±1): bit 2 doubles the first coordinate instead of the second,
+        // bits 0 and 1 negate the first and second term.
+        MF first_doubled = to_float_mask(hn::TestBit(h, splat_u32(4)));
+        VF a = hn::IfThenElse(first_doubled, d[0] + d[0], d[0]);
+        VF b = hn::IfThenElse(first_doubled, d[1], d[1] + d[1]);
+        return flip_sign(a, hn::ShiftLeft<31>(h)) + flip_sign(b, hn::ShiftLeft<30>(h));
+    } else if constexpr (D == 3) {
+        // Perlin 2002: u = h < 8 ? x : y, v = h < 4 ? y : (h == 12 || h == 14 ? x : z).
+        VU h15 = hn::And(h, splat_u32(15));
+        VF u = hn::IfThenElse(to_float_mask(hn::TestBit(h, splat_u32(8))), d[1], d[0]);
+        MF v_is_y = to_float_mask(hn::And(h, splat_u32(12)) == hn::Zero(DU()));
+        MF v_is_x = to_float_mask(hn::And(h15, splat_u32(13)) == splat_u32(12));
+        VF v = hn::IfThenElse(v_is_y, d[1], hn::IfThenElse(v_is_x, d[0], d[2]));
+        return flip_sign(u, hn::ShiftLeft<31>(h)) + flip_sign(v, hn::ShiftLeft<30>(h));
+    } else {
+        // The 4-cube's edge midpoints: coordinate (h >> 3) & 3 is zero; the other three, in
+        // order, get the signs of bits 0, 1, 2.
+        VU zero_at = hn::And(hn::ShiftRight<3>(h), splat_u32(3));
+        MF skip0 = to_float_mask(zero_at == hn::Zero(DU()));
+        MF skip_to1 = to_float_mask(hn::And(zero_at, splat_u32(2)) == hn::Zero(DU())); // ≤ 1
+        MF skip_to2 = to_float_mask(zero_at != splat_u32(3));                           // ≤ 2
+        VF a = hn::IfThenElse(skip0, d[1], d[0]);
+        VF b = hn::IfThenElse(skip_to1, d[2], d[1]);
+        VF c = hn::IfThenElse(skip_to2, d[3], d[2]);
+        return (flip_sign(a, hn::ShiftLeft<31>(h)) + flip_sign(b, hn::ShiftLeft<30>(h))) +
+               flip_sign(c, hn::ShiftLeft<29>(h));
+    }
+}
+
+// Perlin's quintic, ((t·t)·t)·(t·(t·6 - 15) + 10); the fast tier fuses the inner Horner.
+template <Precision P> VF fade(VF t) {
+    if constexpr (P == Precision::Fast)
+        return ((t * t) * t) * hn::MulAdd(t, hn::MulAdd(t, splat(6.0f), splat(-15.0f)), splat(10.0f));
+    return ((t * t) * t) * (t * (t * splat(6.0f) - splat(15.0f)) + splat(10.0f));
+}
+
+template <Precision P> VF lerp(VF t, VF a, VF b) {
+    if constexpr (P == Precision::Fast) return hn::MulAdd(t, b - a, a);
+    return a + t * (b - a);
+}
+
+// One evaluation: the corner hashes share their prefixes (x-level hashes are computed once
+// per pair of corners), then the corner values are lerped along x, y, z, w.
+template <int D, Precision P> VF gradient_noise(const Corners<D>& c, uint32_t seed) {
+    constexpr int kCorners = 1 << D;
+    VU h[kCorners];
+    h[0] = splat_u32(seed);
+    for (int d = 0; d < D; ++d)
+        for (int k = (1 << d) - 1; k >= 0; --k) {
+            h[k | (1 << d)] = hash_step(h[k], c.hi[d]);
+            h[k] = hash_step(h[k], c.lo[d]);
+        }
+    VF below[D], above[D];
+    for (int d = 0; d < D; ++d) {
+        below[d] = c.frac[d];
+        above[d] = c.frac[d] - splat(1.0f);
+    }
+    VF value[kCorners];
+    for (int k = 0; k < kCorners; ++k) {
+        VF offset[D];
+        for (int d = 0; d < D; ++d) offset[d] = ((k >> d) & 1) ? above[d] : below[d];
+        value[k] = gradient_dot<D>(h[k], offset);
+    }
+    for (int d = 0; d < D; ++d) {
+        VF w = fade<P>(c.frac[d]);
+        for (int k = 0; k < (1 << (D - d - 1)); ++k)
+            value[k] = lerp<P>(w, value[2 * k], value[2 * k + 1]);
+    }
+    VF result = P == Precision::Fast ? hn::MulAdd(splat(kHalfRange[D]), value[0], splat(0.5f))
+                                     : splat(0.5f) + splat(kHalfRange[D]) * value[0];
+    return clamp(result, splat(0.0f), splat(1.0f));
+}
+
+// in: D coordinates (then D periods for pnoise); out: 1 or 3 components (seeds 0, 1, 2).
+template <int D, bool Periodic, int Components, Precision P>
+void noise_kernel(const float* in, float* out) {
+    const Corners<D> c = Periodic ? periodic_corners<D>(in) : plain_corners<D>(in);
+    for (int s = 0; s < Components; ++s)
+        store_result(out, size_t(s), gradient_noise<D, P>(c, ref::kNoiseSeeds[s]));
+}
+
+template <int D, bool Periodic>
+void add_forms(TargetTable& t, const char* name, const char* args) {
+    add_named(t, name, args, 'f', &noise_kernel<D, Periodic, 1, Precision::Exact>,
+              &noise_kernel<D, Periodic, 1, Precision::Fast>);
+    add_named(t, name, args, 'c', &noise_kernel<D, Periodic, 3, Precision::Exact>,
+              &noise_kernel<D, Periodic, 3, Precision::Fast>);
+}
+
+} // namespace
+
+void add_noise_kernels(TargetTable& t) {
+    add_forms<1, false>(t, "noise", "f");
+    add_forms<2, false>(t, "noise", "ff");
+    add_forms<3, false>(t, "noise", "p");
+    add_forms<4, false>(t, "noise", "pf");
+    add_forms<1, true>(t, "pnoise", "ff");
+    add_forms<2, true>(t, "pnoise", "ffff");
+    add_forms<3, true>(t, "pnoise", "pp");
+    add_forms<4, true>(t, "pnoise", "pfpf");
+}
+
+} // namespace sljit::rt::HWY_NAMESPACE

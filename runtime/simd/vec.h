@@ -1,0 +1,73 @@
+// The SIMD vocabulary of the kernels: Highway's vectors at the one target this translation
+// unit is compiled for (HWY_COMPILE_ONLY_STATIC), block access by the ABI's layout, and the
+// clamps of runtime/ref/types.h. Include only from per-target sources (see CMakeLists.txt).
+#pragma once
+
+#include <hwy/highway.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace sljit::rt::HWY_NAMESPACE {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DF = hn::ScalableTag<float>;
+using DU = hn::RebindToUnsigned<DF>;
+using DI = hn::RebindToSigned<DF>;
+using VF = hn::Vec<DF>;
+using VU = hn::Vec<DU>;
+using VI = hn::Vec<DI>;
+using MF = hn::Mask<DF>;
+using MU = hn::Mask<DU>;
+
+// W of runtime/ABI.md: 8 on AVX2, 16 on AVX-512, 4 on NEON.
+inline size_t lanes() {
+    return hn::Lanes(DF());
+}
+
+// Component `i` of the in block (W floats each) and of the out block.
+inline VF load_arg(const float* in, size_t i) {
+    return hn::Load(DF(), in + i * lanes());
+}
+inline VU load_arg_u32(const float* in, size_t i) {
+    return hn::BitCast(DU(), load_arg(in, i));
+}
+inline void store_result(float* out, size_t i, VF v) {
+    hn::Store(v, DF(), out + i * lanes());
+}
+
+inline VF splat(float x) {
+    return hn::Set(DF(), x);
+}
+inline VU splat_u32(uint32_t x) {
+    return hn::Set(DU(), x);
+}
+
+// a > b ? a : b and a < b ? a : b: a NaN in a gives b, as ref::max_nan_to_b and min_nan_to_b
+// (and maxps/minps) do. Spelled as compare and select so NEON keeps the same NaN rule.
+inline VF max_nan_to_b(VF a, VF b) {
+    return hn::IfThenElse(a > b, a, b);
+}
+inline VF min_nan_to_b(VF a, VF b) {
+    return hn::IfThenElse(a < b, a, b);
+}
+// min(max(x, lo), hi) in that order: NaN gives lo.
+inline VF clamp(VF x, VF lo, VF hi) {
+    return min_nan_to_b(max_nan_to_b(x, lo), hi);
+}
+
+// Masks of unsigned comparisons used on float lanes and back.
+inline MF to_float_mask(MU m) {
+    return hn::RebindMask(DF(), m);
+}
+inline MU to_u32_mask(MF m) {
+    return hn::RebindMask(DU(), m);
+}
+
+// Flips the sign of x where bit 31 of `sign` is set: an exact negation, as -x is.
+inline VF flip_sign(VF x, VU sign) {
+    return hn::Xor(x, hn::BitCast(DF(), hn::And(sign, splat_u32(0x80000000u))));
+}
+
+} // namespace sljit::rt::HWY_NAMESPACE
