@@ -5,6 +5,7 @@
 #include "tools/bench/slices.h"
 #include "tools/cli_options.h"
 #include "tools/grid.h"
+#include "tools/link_options.h"
 #include "tools/run_output.h"
 
 #include <atomic>
@@ -26,6 +27,7 @@ struct BenchArgs {
     int runs = 3;
     int threads = 1;
     size_t batch_points = 4096;
+    bool specialize = true; // the link step (--no-specialize keeps the generic code)
     bool json = false;
     bool bad = false;
 };
@@ -95,6 +97,8 @@ bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
         a.threads = int(n);
     } else if (arg == "--batch") {
         number(1, size_t(1) << 26, a.batch_points);
+    } else if (arg == "--no-specialize") {
+        a.specialize = false;
     } else if (arg == "--json") {
         a.json = true;
     } else {
@@ -106,7 +110,7 @@ bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
 const char* kUsage =
     "usage: sljit --bench FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
     "                     [--set name=value]... [--backend NAME]... [--threads N]\n"
-    "                     [--repeat N] [--runs N] [--batch POINTS] [--json]\n";
+    "                     [--repeat N] [--runs N] [--batch POINTS] [--no-specialize] [--json]\n";
 
 struct BackendFigures {
     std::string name;
@@ -170,11 +174,22 @@ void measure_throughput(const CompiledShader& shader, const BenchArgs& a,
     }
 }
 
+// The link step's cost and account (left out of the code every backend compiles).
+struct LinkFigures {
+    bool done = false;
+    TimingSummary us;
+    std::string left_out;
+};
+
 void print_table(const BenchArgs& a, const std::string& file, const TimingSummary& front,
-                 const std::vector<BackendFigures>& figs) {
+                 const LinkFigures& link, const std::vector<BackendFigures>& figs) {
     std::printf("%s: %zux%zu grid, batches of %zu points, %d compiles, best of %d runs\n",
                 file.c_str(), a.grid.width, a.grid.height, a.batch_points, a.compile_repeats, a.runs);
     std::printf("source -> IR: median %.1f us, min %.1f us\n", front.median, front.min);
+    if (link.done)
+        std::printf("link: median %.1f us (%s)\n", link.us.median, link.left_out.c_str());
+    else
+        std::printf("link: off (--no-specialize)\n");
     std::printf("%-9s %14s %14s %12s", "backend", "IR->code med", "src->code med", "Mpts/s 1t");
     if (a.threads > 1) std::printf(" %9s%-3d", "Mpts/s ", a.threads);
     std::printf(" %10s %6s\n", "code bytes", "spills");
@@ -184,7 +199,7 @@ void print_table(const BenchArgs& a, const std::string& file, const TimingSummar
             continue;
         }
         std::printf("%-9s %11.1f us %11.1f us %12.3f", f.name.c_str(), f.compile_us.median,
-                    front.median + f.compile_us.median, f.points_per_s * 1e-6);
+                    front.median + link.us.median + f.compile_us.median, f.points_per_s * 1e-6);
         if (a.threads > 1) std::printf(" %12.3f", f.points_per_s_threads * 1e-6);
         std::printf(" %10zu %6d\n", f.code_bytes, f.spills);
     }
@@ -206,12 +221,14 @@ std::string json_escape(const std::string& s) {
 }
 
 void print_json(const BenchArgs& a, const std::string& file, const TimingSummary& front,
-                const std::vector<BackendFigures>& figs) {
+                const LinkFigures& link, const std::vector<BackendFigures>& figs) {
     std::printf("{\"shader\": \"%s\", \"grid\": [%zu, %zu], \"batch_points\": %zu, "
                 "\"threads\": %d,\n \"source_to_ir_us\": {\"median\": %.3f, \"min\": %.3f},\n"
+                " \"link\": {\"specialized\": %s, \"median_us\": %.3f, \"left_out\": \"%s\"},\n"
                 " \"backends\": [",
                 json_escape(file).c_str(), a.grid.width, a.grid.height, a.batch_points, a.threads,
-                front.median, front.min);
+                front.median, front.min, link.done ? "true" : "false", link.us.median,
+                json_escape(link.left_out).c_str());
     for (size_t k = 0; k < figs.size(); ++k) {
         const BackendFigures& f = figs[k];
         std::printf("%s\n  {\"name\": \"%s\"", k ? "," : "", f.name.c_str());
@@ -223,8 +240,9 @@ void print_json(const BenchArgs& a, const std::string& file, const TimingSummary
                     ", \"source_to_code_us\": {\"median\": %.3f, \"min\": %.3f}"
                     ", \"points_per_s\": %.1f, \"points_per_s_threads\": %.1f"
                     ", \"code_bytes\": %zu, \"spills\": %d}",
-                    f.compile_us.median, f.compile_us.min, front.median + f.compile_us.median,
-                    front.min + f.compile_us.min, f.points_per_s, f.points_per_s_threads,
+                    f.compile_us.median, f.compile_us.min,
+                    front.median + link.us.median + f.compile_us.median,
+                    front.min + link.us.min + f.compile_us.min, f.points_per_s, f.points_per_s_threads,
                     f.code_bytes, f.spills);
     }
     std::printf("\n]}\n");
@@ -272,6 +290,30 @@ int cmd_bench(int argc, char** argv) {
         opts.params[name] = value;
     }
 
+    // The link step, timed over the same repetitions; what it leaves out is reported.
+    LinkFigures link;
+    ir::Function linked = *fn;
+    if (a.specialize) {
+        std::vector<std::string> outputs = default_outputs(fn->kind);
+        link::LinkOptions lo = link_options(*fn, opts.params, &outputs);
+        std::vector<double> us;
+        link::LinkReport report;
+        for (int r = 0; r < a.compile_repeats; ++r) {
+            linked = *fn;
+            double t0 = now_seconds();
+            report = link::link_shader(linked, lo, /*verify=*/false);
+            us.push_back((now_seconds() - t0) * 1e6);
+        }
+        linked = *fn; // once more with the verifier, which the timing leaves out
+        report = link::link_shader(linked, lo, /*verify=*/true);
+        for (const std::string& e : report.errors) std::fprintf(stderr, "sljit --bench: %s\n", e.c_str());
+        if (!report.errors.empty()) return 1;
+        link.done = true;
+        link.us = summarize(us);
+        link.left_out = describe(report);
+        fn = &linked;
+    }
+
     std::vector<std::string> names = a.backends;
     if (names.empty()) {
         for (const std::string& n : backend_names())
@@ -303,8 +345,8 @@ int cmd_bench(int argc, char** argv) {
         figs.push_back(std::move(f));
     }
     TimingSummary front = summarize(front_us);
-    if (a.json) print_json(a, file, front, figs);
-    else print_table(a, file, front, figs);
+    if (a.json) print_json(a, file, front, link, figs);
+    else print_table(a, file, front, link, figs);
     for (const BackendFigures& f : figs)
         if (!f.error.empty()) return 1;
     return 0;

@@ -18,6 +18,18 @@ link::LinkOptions link_options(const ir::Function& fn,
     return o;
 }
 
+std::vector<std::string> default_outputs(ir::ShaderKind kind) {
+    switch (kind) {
+    case ir::ShaderKind::Displacement: return {"P", "N"};
+    case ir::ShaderKind::Light: return {"L", "Cl", "Ol"};
+    case ir::ShaderKind::Imager: return {"Ci", "Oi", "alpha"};
+    case ir::ShaderKind::Transformation: return {"P"};
+    case ir::ShaderKind::Surface:
+    case ir::ShaderKind::Volume: break;
+    }
+    return {"Ci", "Oi"};
+}
+
 namespace {
 
 std::string join(const std::vector<std::string>& names) {

@@ -17,6 +17,10 @@ link::LinkOptions link_options(const ir::Function& fn,
                                const std::map<std::string, interp::ParamValue>& params,
                                const std::vector<std::string>* outputs);
 
+// What the renderer reads after a shader of this kind ran: Ci, Oi for surfaces and volumes,
+// P and N for displacements, Cl, Ol (and L) for lights.
+std::vector<std::string> default_outputs(ir::ShaderKind kind);
+
 // "folded Kd, Ks; dropped Oi; 1 pow as multiplies; 57 -> 40 instructions".
 std::string describe(const link::LinkReport& r);
 
