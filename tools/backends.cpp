@@ -70,7 +70,7 @@ std::vector<std::string> backend_names() {
 bool backend_available(const std::string& name, std::string& why) {
     if (name == "interp" || name == "interp64") return true;
 #if SLJIT_HAVE_X86_JIT
-    x86::Target t;
+    x86::Target t = x86::Target::Avx2;
     if (x86_target(name, t)) {
         if (x86::cpu_has(t)) return true;
         why = "this CPU has no " + name;
@@ -98,7 +98,7 @@ std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, con
         return std::make_unique<InterpShader>(fn, name == "interp64");
     }
 #if SLJIT_HAVE_X86_JIT
-    x86::Target t;
+    x86::Target t = x86::Target::Avx2;
     x86_target(name, t);
     auto shader = x86::Shader::compile(fn, t, errors);
     if (!shader) return nullptr;
