@@ -37,3 +37,14 @@ set_tests_properties(cli/run_unknown_parameter PROPERTIES PASS_REGULAR_EXPRESSIO
     "shader \"matte\" has no parameter \"Kx\" \\(it has: Ka, Kd\\)")
 add_test(NAME cli/run_bad_grid COMMAND sljit run ${SHADERS}/matte.sl --grid 0x4)
 set_tests_properties(cli/run_bad_grid PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli/ir_after_link COMMAND sljit ir --after link --set Kd=0.25 --vars Ci ${SHADERS}/matte.sl)
+set_tests_properties(cli/ir_after_link PROPERTIES PASS_REGULAR_EXPRESSION
+    "# link @matte: folded Ka, Kd; dropped Oi;")
+add_test(NAME cli/ir_after_link_bad_value COMMAND sljit ir --after link --set Kd=1,2 ${SHADERS}/matte.sl)
+set_tests_properties(cli/ir_after_link_bad_value PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli/bench_json COMMAND sljit --bench ${SHADERS}/matte.sl --grid 9x5 --repeat 2 --runs 1
+         --backend interp --json)
+set_tests_properties(cli/bench_json PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"name\": \"interp\", \"ir_to_code_us\": .*\"points_per_s\": [0-9]")
+add_test(NAME cli/bench_unknown_backend COMMAND sljit --bench ${SHADERS}/matte.sl --backend nosuch)
+set_tests_properties(cli/bench_unknown_backend PROPERTIES WILL_FAIL TRUE)
