@@ -1,7 +1,7 @@
 # The sljit command-line tool.
 find_package(Threads REQUIRED)
 add_library(sljit_cli STATIC cli_options.cpp cmd_check.cpp cmd_ir.cpp cmd_run.cpp cmd_bench.cpp
-    backends.cpp grid.cpp link_options.cpp run_output.cpp)
+    backends.cpp grid.cpp group_options.cpp link_options.cpp run_output.cpp)
 target_link_libraries(sljit_cli PUBLIC sljit_frontend sljit_interp Threads::Threads)
 # The x86 JIT backends, when this build has them (jit/ is configured before tools/).
 if(TARGET sljit_x86)

@@ -1,7 +1,9 @@
 // `sljit run FILE.sl`: shades a grid of points (like OSL's testshade) with the reference
-// interpreter and writes the variables asked for as CSV.
+// interpreter — one shader, or a surface with its lights, displacement and atmosphere — and
+// writes the variables asked for as CSV.
 #include "tools/cli_options.h"
 #include "tools/grid.h"
+#include "tools/group_options.h"
 #include "tools/run_output.h"
 
 #include "jit/interp/interpreter.h"
@@ -9,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 namespace sljit::cli {
 
@@ -22,6 +25,8 @@ struct RunArgs {
     std::string csv_path;
     std::vector<std::string> vars = {"Ci"};
     std::vector<std::pair<std::string, std::string>> sets;
+    std::vector<ShaderSpec> lights;
+    std::optional<ShaderSpec> displacement, atmosphere;
     uint32_t seed = 0;
     bool bad = false;
 };
@@ -77,6 +82,19 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
         a.vars = split(value(), ',');
     } else if (arg == "--seed") {
         a.seed = static_cast<uint32_t>(std::strtoul(value().c_str(), nullptr, 10));
+    } else if (arg == "--light" || arg == "--displacement" || arg == "--atmosphere") {
+        std::string text = value();
+        ShaderSpec spec;
+        std::string error;
+        if (a.bad) return true;
+        if (!parse_shader_spec(text, spec, error)) {
+            std::fprintf(stderr, "sljit run: %s %s\n", arg.c_str(), error.c_str());
+            a.bad = true;
+        } else if (arg == "--light") {
+            a.lights.push_back(std::move(spec));
+        } else {
+            (arg == "--displacement" ? a.displacement : a.atmosphere) = std::move(spec);
+        }
     } else if (arg == "--set") {
         std::string s = value();
         size_t eq = s.find('=');
@@ -95,12 +113,15 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
 const char* kUsage =
     "usage: sljit run FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
     "                 [--backend interp|interp64] [--set name=value]... [--vars Ci,Oi,...]\n"
-    "                 [--csv out.csv] [--seed N]\n";
+    "                 [--csv out.csv] [--seed N] [--light L.sl[:name=value,...]]...\n"
+    "                 [--displacement D.sl[:...]] [--atmosphere A.sl[:...]]\n";
 
+// Runs the shader alone, or the group when there is one (the shader is then its surface).
 template <typename T>
-int shade(const ir::Function& fn, const RunArgs& a, const interp::RunOptions& opts) {
+int shade(const ir::Function& fn, const Group* group, const RunArgs& a, const interp::RunOptions& opts) {
     BasicBatch<T> batch = make_grid<T>(a.grid);
-    std::vector<std::string> errors = interp::run(fn, batch, opts);
+    std::vector<std::string> errors =
+        group ? interp::run_group(*group, batch, opts) : interp::run(fn, batch, opts);
     for (const std::string& e : errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
     if (!errors.empty()) return 1;
     std::string table, error;
@@ -156,7 +177,32 @@ int cmd_run(int argc, char** argv) {
         }
         opts.params[name] = value;
     }
-    return a.backend == "interp" ? shade<float>(*fn, a, opts) : shade<double>(*fn, a, opts);
+    std::optional<Group> group;
+    if (!a.lights.empty() || a.displacement || a.atmosphere) {
+        if (fn->kind != ir::ShaderKind::Surface) {
+            std::fprintf(stderr,
+                         "sljit run: --light, --displacement and --atmosphere go with a surface "
+                         "shader; @%s is a %s shader\n",
+                         fn->name.c_str(), ir::shader_kind_name(fn->kind));
+            return 2;
+        }
+        group.emplace();
+        group->surface = GroupShader{*fn, std::move(opts.params)};
+        opts.params.clear();
+        for (const ShaderSpec& spec : a.lights)
+            if (!load_group_shader(spec, ir::ShaderKind::Light, "--light", a.common,
+                                   group->lights.emplace_back()))
+                return 1;
+        if (a.displacement &&
+            !load_group_shader(*a.displacement, ir::ShaderKind::Displacement, "--displacement",
+                               a.common, group->displacement.emplace()))
+            return 1;
+        if (a.atmosphere && !load_group_shader(*a.atmosphere, ir::ShaderKind::Volume,
+                                               "--atmosphere", a.common, group->atmosphere.emplace()))
+            return 1;
+    }
+    const Group* g = group ? &*group : nullptr;
+    return a.backend == "interp" ? shade<float>(*fn, g, a, opts) : shade<double>(*fn, g, a, opts);
 }
 
 } // namespace sljit::cli

@@ -14,6 +14,7 @@ template <typename T> const BuiltinTable<T>& builtin_table() {
         add_color_builtins(t);
         add_string_builtins(t);
         add_light_builtins(t);
+        add_message_builtins(t);
         return t;
     }();
     return table;

@@ -2,6 +2,7 @@
 // Each family lives in its own builtins_*.cpp and registers itself through add_*_builtins.
 #pragma once
 
+#include "jit/interp/group_hooks.h"
 #include "jit/interp/interpreter.h"
 #include "jit/interp/value.h"
 
@@ -27,6 +28,8 @@ template <typename T> struct CallCtx {
     std::vector<std::string>* warnings = nullptr;
     const ir::Function* fn = nullptr;               // for the shading globals a call reads
     const std::vector<Value<T>>* slots = nullptr;
+    GroupHooks<T>* group = nullptr;          // the shader's group (message passing, lights)
+    const LightSample<T>* light = nullptr;   // inside illuminance: the current light
 
     // The global slot of that name (Ng for faceforward), or null when the shader has none.
     const Value<T>* global(const char* name) const {
@@ -73,6 +76,7 @@ template <typename T> void add_transform_builtins(BuiltinTable<T>& t);
 template <typename T> void add_color_builtins(BuiltinTable<T>& t);
 template <typename T> void add_string_builtins(BuiltinTable<T>& t);
 template <typename T> void add_light_builtins(BuiltinTable<T>& t);
+template <typename T> void add_message_builtins(BuiltinTable<T>& t);
 
 // Shorthands for the families: a per-lane function of the context writing the result.
 template <typename T, typename F> BuiltinFn<T> per_lane_f(F fn) {

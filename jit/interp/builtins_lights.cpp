@@ -1,18 +1,18 @@
-// The light-side built-ins a surface can call while the interpreter is given no lights:
-// no ambient light contributes, and lightsource() finds no parameter (message passing).
+// The light-side built-in a surface calls outside illuminance: the sum of the group's
+// ambient lights (the prelude's ambient() is `return __ambientlights();`).
 #include "jit/interp/builtins.h"
 
 namespace sljit::interp {
 
 template <typename T> void add_light_builtins(BuiltinTable<T>& t) {
-    // Σ Cl of the ambient lights: there are none.
+    // Σ Cl of the ambient lights at the caller's P, on the lanes the call runs; black
+    // outside a group or when it has no ambient light.
     t["__ambientlights.c."] = [](CallCtx<T>& c) {
         for (uint32_t i = 0; i < c.width(); ++i) c.result->set3(i, {0, 0, 0});
-    };
-    // lightsource("name", v): no current light, so no such parameter: 0, v left alone
-    // (SPEC.md "Message passing"). Only reachable inside illuminance, which runs no lights.
-    t["lightsource.f.sa"] = [](CallCtx<T>& c) {
-        for (uint32_t i = 0; i < c.width(); ++i) c.result->at(0, i) = T(0);
+        if (!c.group) return;
+        std::vector<uint8_t> region(c.lanes, 1);
+        if (c.mask) region = *c.mask;
+        c.group->ambient({c.fn, c.slots}, region, *c.result);
     };
 }
 

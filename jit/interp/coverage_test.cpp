@@ -22,8 +22,8 @@ const std::set<std::string> kNotYet = {
     "calculatenormal.n.p", "filterstep.f.ff_p",
     // camera and renderer state
     "depth.f.p", "attribute.f.sa", "option.f.sa", "rendererinfo.f.sa", "textureinfo.f.ssa",
-    // message passing between the shaders of a group (lightsource is stubbed: no lights)
-    "atmosphere.f.sa", "displacement.f.sa", "surface.f.sa", "incident.f.sa", "opposite.f.sa",
+    // the volume shaders of PRMan's interior/exterior, which a group does not have
+    "incident.f.sa", "opposite.f.sa",
     // textures and ray tracing
     "texture.f.s_p", "texture.f.sff_p", "texture.f.sffffffff_p", "texture.c.s_p",
     "texture.c.sff_p", "texture.c.sffffffff_p", "environment.f.sv_p", "environment.f.svvvv_p",

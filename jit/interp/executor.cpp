@@ -24,6 +24,9 @@ Executor<T>::Executor(const ir::Function& fn, uint32_t lanes, const RunOptions& 
     : fn_(fn), lanes_(lanes), options_(options), table_(builtin_table<T>()) {
     values_.resize(fn.next_value);
     surface_point.init(Kind::V3, true, lanes);
+    reflection.init(Kind::V3, true, lanes);
+    light_dir.init(Kind::V3, true, lanes);
+    lit.assign(lanes, 0);
     entry_.assign(lanes, 1);
     slots.resize(fn.slots.size());
     for (size_t s = 0; s < fn.slots.size(); ++s) {
@@ -34,6 +37,13 @@ Executor<T>::Executor(const ir::Function& fn, uint32_t lanes, const RunOptions& 
         if (is_random(i)) sites_.emplace(&i, uint32_t(sites_.size()));
     });
     site_counts_.assign(sites_.size(), std::vector<uint32_t>(lanes, 0));
+}
+
+template <typename T> void Executor<T>::set_entry(std::vector<uint8_t> lanes) {
+    if (lanes.size() != lanes_) throw ExecError("entry mask of the wrong width");
+    entry_ = std::move(lanes);
+    partial_entry_ = false;
+    for (uint8_t on : entry_) partial_entry_ = partial_entry_ || !on;
 }
 
 template <typename T> void Executor<T>::run_init(ir::SlotId s) {
@@ -61,6 +71,11 @@ template <typename T> LaneMask Executor<T>::mask_of(const Inst& inst) const {
     if (inst.mask == ir::kNoValue) return nullptr;
     const Value<T>& m = val(inst.mask);
     return m.varying ? &m.b : nullptr;
+}
+
+template <typename T> LaneMask Executor<T>::run_mask(const Inst& inst) const {
+    LaneMask m = mask_of(inst);
+    return m || !partial_entry_ ? m : &entry_;
 }
 
 template <typename T> bool Executor<T>::masked_off(const Inst& inst) const {
@@ -115,7 +130,7 @@ template <typename T> void Executor<T>::exec_store(const Inst& inst) {
     const Value<T>* index = elem ? &val(inst.ops[0]) : nullptr;
     const Value<T>& v = val(inst.ops[elem ? 1 : 0]);
     if (masked_off(inst)) return;
-    LaneMask m = mask_of(inst);
+    LaneMask m = run_mask(inst);
     const int nc = s.comps();
     for (uint32_t i = 0; i < s.width; ++i) {
         if (m && s.varying && !(*m)[i]) continue;
@@ -139,8 +154,10 @@ template <typename T> void Executor<T>::exec_call(const Inst& inst) {
     c.warnings = &warnings;
     c.fn = &fn_;
     c.slots = &slots;
+    c.group = group;
+    c.light = current_light_;
     if (masked_off(inst)) return;
-    c.mask = mask_of(inst);
+    c.mask = run_mask(inst);
     const size_t nargs = inst.ops.size() + inst.slot_args.size();
     c.args.assign(nargs, nullptr);
     c.outs.assign(nargs, nullptr);
@@ -178,46 +195,6 @@ template <typename T> typename Executor<T>::Exit Executor<T>::exec_loop(const In
         if (e.flow == Flow::FnRet || e.flow == Flow::Return) return e;
         exec(inst.regions[2]);
     }
-}
-
-// illuminance: this interpreter has no lights yet, so the body runs zero times (right for a
-// surface without lights). illuminate/solar: the body runs once with L set on the region's
-// lanes and mask.light = those lanes inside the cone: illuminate(from, axis, angle) lights
-// the lanes whose L is within angle of axis. solar(axis, angle) sets L = axis (the light
-// travels along it, SPEC.md), every lane lit; solar() has no surface R here, so L = 0.
-template <typename T> void Executor<T>::exec_lighting(const Inst& inst) {
-    if (inst.op == Opcode::Illuminance) return;
-    if (masked_off(inst)) return;
-    std::vector<uint8_t> lit(lanes_, 0);
-    LaneMask region = mask_of(inst);
-    ir::SlotId ls = fn_.find_slot("L");
-    Value<T> L;
-    L.init(Kind::V3, true, lanes_);
-    for (uint32_t i = 0; i < lanes_; ++i) {
-        if (region && !(*region)[i]) continue;
-        ref::Vec3<T> l{0, 0, 0};
-        if (inst.op == Opcode::Illuminate) {
-            l = surface_point.v3(i) - val(inst.ops[0]).v3(i);
-        } else if (!inst.ops.empty()) {
-            l = val(inst.ops[0]).v3(i); // solar(axis, angle): light travels along axis
-        }
-        L.set3(i, l);
-        bool inside = true;
-        if (inst.op == Opcode::Illuminate && inst.ops.size() == 3) {
-            ref::Vec3<T> a = ref::normalize(val(inst.ops[1]).v3(i));
-            ref::Vec3<T> d = ref::normalize(l);
-            T angle = val(inst.ops[2]).get(0, i);
-            inside = ref::dot(a, d) >= std::cos(angle);
-        }
-        lit[i] = inside;
-    }
-    if (ls != ir::kNoSlot && slots[ls].kind == Kind::V3 && slots[ls].varying)
-        for (uint32_t i = 0; i < lanes_; ++i)
-            if (!region || (*region)[i]) slots[ls].set3(i, L.v3(i));
-    std::vector<uint8_t> saved = std::move(light_mask_);
-    light_mask_ = std::move(lit);
-    exec(inst.regions[0]);
-    light_mask_ = std::move(saved);
 }
 
 template <typename T> typename Executor<T>::Exit Executor<T>::exec(const ir::Region& r) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "frontend/ir/ir.h"
+#include "jit/group.h"
 #include "sljit/batch.h"
 
 #include <array>
@@ -13,24 +14,13 @@
 
 namespace sljit::interp {
 
-// A parameter override: numbers (1, 3 or 16 per element, elements in order for arrays) or a
-// string (for string parameters). A varying parameter also takes one value per point, laid
-// out as the batch lays out variables: numbers[(element * components + c) * count + i].
-struct ParamValue {
-    std::vector<float> numbers;
-    std::string text;
-    bool is_string = false;
-
-    ParamValue() = default;
-    ParamValue(std::vector<float> v) : numbers(std::move(v)) {}
-    ParamValue(const char* s) : text(s), is_string(true) {}
-    ParamValue(std::string s) : text(std::move(s)), is_string(true) {}
-};
+// Parameter overrides (jit/group.h): numbers or a string, one value or one per point.
+using ParamValue = sljit::ParamValue;
 
 struct RunOptions {
     // name → value, applied after the parameter's own initializer (so later defaults that
-    // read the parameter see the override).
-    std::map<std::string, ParamValue> params;
+    // read the parameter see the override). run() only: a group's shaders carry their own.
+    ParamMap params;
     // Named spaces: name → the 4×4 matrix (row-major, RenderMan's row-vector convention)
     // from that space to "current". "current" and "camera" are the identity unless given.
     std::map<std::string, std::array<float, 16>> spaces;
@@ -51,8 +41,10 @@ struct RunOptions {
 // (uniform globals from point 0). A missing P is an error; a missing Cs or Os defaults to
 // (1, 1, 1); every other missing global is 0. Globals the shader stores (or passes as `out`)
 // are written back at exit, the variable added when missing.
-// Lights: illuminate's L = Ps - from takes Ps from the batch's Ps, else its P; L is written
-// back. illuminance bodies run zero times (no lights are given to a surface yet).
+// Lights: a light run alone takes Ps from the batch's Ps, else its P, and solar()'s R from
+// the batch's I and N (R = normalize(reflect(I, faceforward(normalize(N), I)))); L is written
+// back. A surface run alone has no lights: its illuminance bodies run zero times.
+// Message passing: surface(), displacement(), atmosphere() see the shader itself in its role.
 // Arrays: load.elem/store.elem indices are truncated toward zero and clamped to
 // [0, N − 1] (NaN gives 0), as IR.md says; comp/setcomp clamp their indices the same way.
 // Parameters: initializers run in slot order, each followed by its RunOptions::params
@@ -61,6 +53,15 @@ struct RunOptions {
 // (a missing built-in, an unmasked function) leave the batch untouched.
 std::vector<std::string> run(const ir::Function& fn, Batch& batch, const RunOptions& options);
 std::vector<std::string> run(const ir::Function& fn, BatchD& batch, const RunOptions& options);
+
+// Runs a shader group on the batch with run()'s conventions: displacement, then surface, then
+// atmosphere, each reading the globals the one before wrote back. The surface's illuminance
+// loops run the group's lights on the lanes entering the loop, with Ps = the loop's position,
+// and see L (from the surface to the light), Cl and Ol for each light that reaches a lane
+// (jit/interp/README.md has the details). Each shader's overrides come from the group;
+// options.params must be empty.
+std::vector<std::string> run_group(const Group& group, Batch& batch, const RunOptions& options);
+std::vector<std::string> run_group(const Group& group, BatchD& batch, const RunOptions& options);
 
 // The callees of `fn` (initializers included) that the interpreter has no implementation
 // for, each once, in order of first use.
