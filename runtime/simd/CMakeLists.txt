@@ -10,6 +10,10 @@ set(SLJIT_SIMD_FAMILY_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/noise.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cellnoise.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/math.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/spline.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/filterstep.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/transform.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/color.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/target_table.cpp)
 
 # One object library per target; SLJIT_SIMD_TARGET_<NAME> tells kernels.cpp it is compiled in.
