@@ -1,7 +1,7 @@
 # Compiler filetests: every .sl under tests/filetests/, the standard shaders and the test
 # shaders, one ctest each, run by sljit_filetest (see README.md in this folder).
-add_executable(sljit_filetest runner.cpp filetest.cpp)
-target_link_libraries(sljit_filetest PRIVATE sljit_frontend)
+add_executable(sljit_filetest runner.cpp filetest.cpp filetest_run.cpp)
+target_link_libraries(sljit_filetest PRIVATE sljit_cli)
 
 file(GLOB_RECURSE SLJIT_FILETESTS CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/tests/filetests/*.sl

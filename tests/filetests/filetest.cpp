@@ -4,8 +4,10 @@
 //   //! args: -DNAME -I dir   compile options
 //   //! expect: <diagnostic>  one expected diagnostic, file name as the basename
 //   //| <ir line>             the expected IR, one line each
+//   //! test run             shade a grid (filetest_run.h: grid, set, vars, tol, targets, at)
 // Tests with no expect lines must compile with no diagnostics at all.
 #include "tests/filetests/filetest.h"
+#include "tests/filetests/filetest_run.h"
 
 #include "frontend/ir/printer.h"
 #include "frontend/pipeline.h"
@@ -46,6 +48,8 @@ struct Spec {
     std::vector<std::string> args;
     std::vector<std::string> expected_diags;
     std::vector<std::string> expected_ir;
+    RunSpec run;
+    std::string error; // a malformed //! line
 };
 
 Spec read_spec(const std::vector<std::string>& lines) {
@@ -62,6 +66,10 @@ Spec read_spec(const std::vector<std::string>& lines) {
             spec.expected_diags.push_back(trim(line.substr(11)));
         } else if (starts_with(raw, "//|")) {
             spec.expected_ir.push_back(raw.size() > 4 ? raw.substr(4) : "");
+        } else if (starts_with(line, "//! ") && spec.error.empty()) {
+            bool handled = false;
+            if (!parse_run_line(line.substr(4), spec.run, handled, spec.error)) continue;
+            if (!handled) spec.error = "unknown filetest line: " + line;
         }
     }
     return spec;
@@ -153,8 +161,12 @@ Outcome run_file(const std::string& path, bool bless) {
     std::string text = buf.str();
     std::vector<std::string> lines = split_lines(text);
     Spec spec = read_spec(lines);
-    if (spec.mode != "check" && spec.mode != "ir") {
+    if (spec.mode != "check" && spec.mode != "ir" && spec.mode != "run") {
         outcome.report = "unknown test mode '" + spec.mode + "'";
+        return outcome;
+    }
+    if (!spec.error.empty()) {
+        outcome.report = spec.error + "\n";
         return outcome;
     }
 
@@ -162,7 +174,7 @@ Outcome run_file(const std::string& path, bool bless) {
     std::string dir = dir_of(path);
     opts.preprocess.include_dirs.push_back(dir);
     if (!apply_args(spec.args, dir, opts, outcome.report)) return outcome;
-    opts.lower = spec.mode == "ir";
+    opts.lower = spec.mode != "check";
     opts.optimize = spec.pass != "lowered";
     if (spec.mode == "ir" && !spec.pass.empty() && spec.pass != "lowered") opts.dump_after = spec.pass;
 
@@ -189,6 +201,13 @@ Outcome run_file(const std::string& path, bool bless) {
                           diff_lines(spec.expected_diags, diags);
     if (spec.mode == "ir" && ir != spec.expected_ir)
         outcome.report += "IR differs (- expected, + actual):\n" + diff_lines(spec.expected_ir, ir);
+    if (spec.mode == "run" && c->ok()) {
+        if (c->module.functions.empty()) {
+            outcome.report += "the file defines no shader to run\n";
+        } else {
+            outcome.report += run_shader_test(c->module.functions.front(), spec.run, outcome.notes);
+        }
+    }
     outcome.passed = outcome.report.empty();
     return outcome;
 }

@@ -9,6 +9,7 @@ namespace sljit::filetest {
 struct Outcome {
     bool passed = false;
     std::string report; // what differed (a diff), or why the test could not run
+    std::string notes;  // what was skipped (a backend this CPU cannot run)
 };
 
 // Runs the test in `path`. With `bless`, rewrites the file's expectations to match what the

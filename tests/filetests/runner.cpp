@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     int failed = 0;
     for (int i = 1; i < argc; ++i) {
         sljit::filetest::Outcome o = sljit::filetest::run_file(argv[i], bless);
+        if (!o.notes.empty()) std::printf("%s: %s", argv[i], o.notes.c_str());
         if (!o.passed) {
             ++failed;
             std::fprintf(stderr, "FAIL %s\n%s", argv[i], o.report.c_str());
