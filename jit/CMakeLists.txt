@@ -12,5 +12,30 @@ if(SLJIT_BUILD_TESTS)
     file(GLOB SLJIT_INTERP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/interp/*_test.cpp)
     add_executable(sljit_interp_tests ${SLJIT_INTERP_TESTS})
     target_link_libraries(sljit_interp_tests PRIVATE sljit_interp GTest::gtest_main)
+    target_compile_definitions(sljit_interp_tests PRIVATE SLJIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(sljit_interp_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# The JIT backends. jit/common: IR → arch-neutral vector ops, the block driver and the C++
+# helpers generated code calls (no arch code, so it builds everywhere).
+file(GLOB SLJIT_JIT_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+list(FILTER SLJIT_JIT_COMMON_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(sljit_jit_common STATIC ${SLJIT_JIT_COMMON_SOURCES})
+target_link_libraries(sljit_jit_common PUBLIC sljit_interp)
+
+# jit/x86: AVX2 and AVX-512 on asmjit's x86::Compiler.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    find_package(asmjit CONFIG REQUIRED)
+    file(GLOB SLJIT_X86_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/x86/*.cpp)
+    list(FILTER SLJIT_X86_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+    add_library(sljit_x86 STATIC ${SLJIT_X86_SOURCES})
+    target_link_libraries(sljit_x86 PUBLIC sljit_jit_common asmjit::asmjit)
+    if(SLJIT_BUILD_TESTS)
+        file(GLOB SLJIT_X86_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/x86/*_test.cpp)
+        # The standard grid without the rest of the CLI (which links this backend).
+        add_executable(sljit_x86_tests ${SLJIT_X86_TESTS} ${PROJECT_SOURCE_DIR}/tools/grid.cpp)
+        target_link_libraries(sljit_x86_tests PRIVATE sljit_x86 GTest::gtest_main)
+        target_compile_definitions(sljit_x86_tests PRIVATE SLJIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+        gtest_discover_tests(sljit_x86_tests DISCOVERY_TIMEOUT 60)
+    endif()
 endif()

@@ -1,0 +1,190 @@
+// run_program: interp::run's contract (interpreter.cpp) for a compiled shader. Outputs are
+// staged and written to the batch only when the whole run succeeded, as the interpreter,
+// which writes back at the end, leaves the batch untouched on an error.
+#include "jit/common/batch_runner.h"
+
+#include "jit/common/run_state.h"
+#include "jit/interp/light_geometry.h"
+#include "jit/interp/shader_io.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+namespace sljit::jit {
+
+namespace {
+
+using ir::Kind;
+using ir::SlotKind;
+
+bool numeric(Kind k) { return k == Kind::F32 || k == Kind::V3 || k == Kind::M44; }
+
+// Slots the body or an initializer stores or passes as `out` (illuminate and solar set L).
+std::vector<bool> written_slots(const ir::Function& fn) {
+    std::vector<bool> w(fn.slots.size(), false);
+    const ir::SlotId l = fn.find_slot("L");
+    ir::walk(fn, [&](const ir::Inst& i) {
+        if ((i.op == ir::Opcode::Store || i.op == ir::Opcode::StoreElem) && i.slot < w.size()) w[i.slot] = true;
+        for (const ir::SlotArg& a : i.slot_args)
+            if (a.out && a.slot < w.size()) w[a.slot] = true;
+        if ((i.op == ir::Opcode::Illuminate || i.op == ir::Opcode::Solar) && l != ir::kNoSlot) w[l] = true;
+    });
+    return w;
+}
+
+// interp::run's checks: the shader's (interp::check_shader: not masked, missing built-ins,
+// overrides that do not fit), then the globals' (missing P, component counts).
+std::vector<std::string> check_inputs(const ir::Function& fn, const Batch& batch, const interp::RunOptions& opts) {
+    std::vector<std::string> errors = interp::check_shader(fn, opts.params, batch.count());
+    if (!errors.empty()) return errors;
+    for (const ir::Slot& slot : fn.slots) {
+        if (slot.kind != SlotKind::Global || !numeric(slot.type.kind) || slot.type.is_array()) continue;
+        const auto* var = batch.find(slot.name);
+        const int nc = ir::component_count(slot.type.kind);
+        if (!var && slot.name == "P") errors.push_back("batch has no variable P, which the shader reads");
+        if (var && var->components != nc)
+            errors.push_back("batch variable " + slot.name + " has " + std::to_string(var->components) +
+                             " components, the shader's global has " + std::to_string(nc));
+    }
+    return errors;
+}
+
+void store_f(uint8_t* p, float x) { std::memcpy(p, &x, 4); }
+float load_f(const uint8_t* p) {
+    float x;
+    std::memcpy(&x, p, 4);
+    return x;
+}
+
+// Globals into the frame: varying from the block's points (tail lanes 0), uniform from
+// point 0 in every lane, missing Cs and Os (1, 1, 1), everything else missing 0.
+void read_globals(const ShaderProgram& p, const Batch& batch, uint32_t start, uint32_t count, uint8_t* frame) {
+    const int w = p.layout.width;
+    for (size_t s = 0; s < p.fn.slots.size(); ++s) {
+        const ir::Slot& slot = p.fn.slots[s];
+        if (slot.kind != SlotKind::Global || !numeric(slot.type.kind) || slot.type.is_array()) continue;
+        const SlotStorage& st = p.layout.slots[s];
+        const auto* var = batch.find(slot.name);
+        for (int c = 0; c < st.comps; ++c) {
+            uint8_t* at = frame + st.offset + c * w * 4;
+            for (int i = 0; i < w; ++i) {
+                float x = 0.0f;
+                if (!var) x = slot.name == "Cs" || slot.name == "Os" ? 1.0f : 0.0f;
+                else if (!slot.type.varying) x = batch.count() ? var->at(c, 0) : 0.0f;
+                else if (uint32_t(i) < count) x = var->at(c, start + uint32_t(i));
+                store_f(at + i * 4, x);
+            }
+        }
+    }
+}
+
+// A light's inputs when it runs alone (shader_io.cpp light_inputs_from_batch): Ps (else P)
+// for illuminate, and solar's R from I, N and Ng (N when there is no Ng).
+void read_light_inputs(const ShaderProgram& p, const Batch& batch, uint32_t start, uint32_t count, uint8_t* frame) {
+    const int w = p.layout.width;
+    auto v3 = [&](const char* name) {
+        const auto* v = batch.find(name);
+        return v && v->components == 3 ? v : nullptr;
+    };
+    const auto* ps = v3("Ps") ? v3("Ps") : v3("P");
+    if (ps)
+        for (int c = 0; c < 3; ++c)
+            for (uint32_t i = 0; i < count; ++i) store_f(frame + p.layout.surface_point + (c * w + int(i)) * 4, ps->at(c, start + i));
+    const auto *I = v3("I"), *N = v3("N"), *Ng = v3("Ng") ? v3("Ng") : v3("N");
+    if (!I || !N) return;
+    for (uint32_t i = 0; i < count; ++i) {
+        auto at = [&](const Batch::Variable* v) { return ref::Vec3<float>{v->at(0, start + i), v->at(1, start + i), v->at(2, start + i)}; };
+        const ref::Vec3<float> r = interp::reflection_direction(at(I), at(N), at(Ng));
+        const float rc[3] = {r.x, r.y, r.z};
+        for (int c = 0; c < 3; ++c) store_f(frame + p.layout.reflection + (c * w + int(i)) * 4, rc[c]);
+    }
+}
+
+struct Output {
+    ir::SlotId slot;
+    int comps;
+    std::vector<float> data; // component-major over the batch
+};
+
+struct FreeFrame {
+    void operator()(uint8_t* p) const { std::free(p); }
+};
+
+} // namespace
+
+std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, BlockFn body, Batch& batch,
+                                     const interp::RunOptions& options) {
+    std::vector<std::string> errors = check_inputs(p.fn, batch, options);
+    if (!errors.empty()) return errors;
+    const size_t n = batch.count();
+    const int w = p.layout.width;
+
+    std::vector<Output> outputs;
+    const std::vector<bool> written = written_slots(p.fn);
+    for (size_t s = 0; s < p.fn.slots.size(); ++s) {
+        const ir::Slot& slot = p.fn.slots[s];
+        if (!numeric(slot.type.kind) || slot.type.is_array()) continue;
+        if ((slot.kind == SlotKind::Global && written[s]) || (slot.kind == SlotKind::Param && slot.output)) {
+            const int nc = ir::component_count(slot.type.kind);
+            outputs.push_back({ir::SlotId(s), nc, std::vector<float>(size_t(nc) * n, 0.0f)});
+        }
+    }
+
+    RunState st;
+    st.program = &p;
+    st.user_options = &options;
+    st.call_options = options;
+    st.call_options.params.clear();
+    st.batch_count = n;
+    size_t random_sites = 0;
+    ir::walk(p.fn, [&](const ir::Inst& i) { random_sites += ir::is_call(i.op) && i.name.rfind("random.", 0) == 0; });
+    st.random_counts.assign(random_sites, std::vector<uint32_t>(n, 0));
+    st.prints_total.assign(p.sites.size(), 0);
+    st.slot_values.resize(p.fn.slots.size());
+
+    std::unique_ptr<uint8_t, FreeFrame> frame(static_cast<uint8_t*>(std::aligned_alloc(64, p.layout.total)));
+    if (!frame) return {"@" + p.fn.name + ": cannot allocate the block frame"};
+    std::memset(frame.get(), 0, p.layout.total);
+    for (size_t start = 0; start < n; start += size_t(w)) {
+        const uint32_t count = uint32_t(std::min(n - start, size_t(w)));
+        const bool run_init = start == 0 || !p.init_once;
+        const uint32_t keep = run_init ? 0 : p.layout.params_end;
+        std::memset(frame.get() + keep, 0, p.layout.total - keep);
+        for (uint32_t i = 0; i < count; ++i) std::memset(frame.get() + p.layout.entry_mask + i * 4, 0xff, 4);
+        const uint64_t limit = options.max_loop_iterations;
+        std::memcpy(frame.get() + p.layout.loop_limit, &limit, sizeof limit);
+        read_globals(p, batch, uint32_t(start), count, frame.get());
+        if (p.fn.kind == ir::ShaderKind::Light) read_light_inputs(p, batch, uint32_t(start), count, frame.get());
+        st.block_start = uint32_t(start);
+        st.block_count = count;
+        st.call_options.first_point_index = options.first_point_index + uint32_t(start);
+        st.prints_block.assign(p.sites.size(), 0);
+        if (run_init) init(frame.get(), &st);
+        body(frame.get(), &st);
+        if (st.loop_limit_hit) st.errors.push_back("@" + p.fn.name + ": loop ran more than max_loop_iterations times");
+        if (!st.errors.empty()) return st.errors;
+        for (Output& o : outputs) {
+            const SlotStorage& slot = p.layout.slots[o.slot];
+            for (int c = 0; c < o.comps; ++c)
+                for (uint32_t i = 0; i < count; ++i)
+                    o.data[size_t(c) * n + start + i] = load_f(frame.get() + slot.offset + (c * w + int(i)) * 4);
+        }
+    }
+    for (const Output& o : outputs) {
+        auto& var = batch.add(p.fn.slots[o.slot].name, o.comps);
+        var.data = o.data;
+    }
+    if (options.warnings) {
+        // Block by block, a call warns once per block where the interpreter warns once:
+        // each distinct warning is reported once.
+        std::vector<std::string> seen;
+        for (const std::string& w : st.warnings)
+            if (std::find(seen.begin(), seen.end(), w) == seen.end()) seen.push_back(w);
+        options.warnings->insert(options.warnings->end(), seen.begin(), seen.end());
+    }
+    return errors;
+}
+
+} // namespace sljit::jit

@@ -1,0 +1,23 @@
+// Walks a batch W lanes at a time through a compiled shader: globals into the block frame
+// (the tail through the same W-lane frame, so nothing is read or written past the end),
+// the generated functions, outputs back; interp::run's contract for everything else.
+#pragma once
+
+#include "jit/common/program.h"
+#include "jit/interp/interpreter.h"
+#include "sljit/batch.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sljit::jit {
+
+// A generated function: void f(uint8_t* frame, RunState* state).
+using BlockFn = void (*)(uint8_t* frame, void* state);
+
+// Runs `init` (the parameter initializers) and `body` on every block of the batch.
+std::vector<std::string> run_program(const ShaderProgram& program, BlockFn init, BlockFn body, Batch& batch,
+                                     const interp::RunOptions& options);
+
+} // namespace sljit::jit

@@ -1,0 +1,157 @@
+// The helpers generated code calls. A fallback call runs the interpreter's built-in on the
+// block: the arguments become Values of width W (uniform ones width 1), the lanes to run are
+// the call's mask within the block's live lanes, and results go back into the frame.
+// Nothing may unwind through generated code, so every exception becomes a run error.
+#include "jit/common/call_fallback.h"
+
+#include "jit/common/frame_values.h"
+#include "jit/common/run_state.h"
+#include "jit/interp/group_hooks.h"
+
+#include <cstring>
+#include <exception>
+
+namespace sljit::jit {
+
+namespace {
+
+using interp::Value;
+
+const std::string* intern(RunState& st, const std::string& s) { return &st.arena.emplace_back(s); }
+
+void store_pointer(uint8_t* at, const std::string* s) { std::memcpy(at, &s, sizeof s); }
+
+// The lanes a call runs: its mask (or the entry mask) within the block's live lanes.
+std::vector<uint8_t> lanes_of(const uint8_t* frame, const CallSite& site, const RunState& st, int width) {
+    std::vector<uint8_t> lanes(size_t(width), 0);
+    for (int i = 0; i < width; ++i) {
+        uint32_t m;
+        std::memcpy(&m, frame + site.mask_offset + i * 4, 4);
+        lanes[size_t(i)] = m != 0 && uint32_t(i) < st.block_count;
+    }
+    return lanes;
+}
+
+// A shader run alone is a group of one (what the interpreter's run() makes): message passing
+// finds the shader itself when it asks for its own kind; there are no lights.
+class GroupOfOne final : public interp::GroupHooks<float> {
+public:
+    GroupOfOne(const ir::Function& fn, const std::vector<Value<float>>& slots) : fn_(fn), slots_(slots) {}
+    interp::ShaderView<float> shader(ir::ShaderKind kind) const override {
+        if (kind != fn_.kind) return {};
+        return {&fn_, &slots_};
+    }
+    std::vector<const interp::LightSample<float>*> lights(const interp::ShaderView<float>&, const Value<float>&,
+                                                          const std::string&, const std::vector<uint8_t>&) override {
+        return {};
+    }
+    void ambient(const interp::ShaderView<float>&, const std::vector<uint8_t>&, Value<float>& out) override {
+        for (uint32_t i = 0; i < out.width; ++i) out.set3(i, {0, 0, 0});
+    }
+
+private:
+    const ir::Function& fn_;
+    const std::vector<Value<float>>& slots_;
+};
+
+// printf with uniform arguments: the interpreter runs it once per execution over the whole
+// batch; a block-wise run executes it once per block. The k-th execution of the site in a
+// block prints only when no earlier block printed a k-th time, so the batch prints as often
+// as its busiest block (what running all points at once gives).
+bool skip_uniform_print(RunState& st, uint32_t site) {
+    uint32_t k = st.prints_block[site]++;
+    if (k < st.prints_total[site]) return true;
+    st.prints_total[site] = k + 1;
+    return false;
+}
+
+void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
+    const ShaderProgram& p = *st.program;
+    const CallSite& site = p.sites[site_index];
+    const int width = p.layout.width;
+    std::vector<uint8_t> lanes = lanes_of(frame, site, st, width);
+    bool any = false;
+    for (uint8_t l : lanes) any = any || l;
+    if (site.uniform_print && any && skip_uniform_print(st, site_index)) return;
+
+    std::vector<Value<float>> args(site.args.size());
+    interp::CallCtx<float> c;
+    c.lanes = uint32_t(width);
+    c.options = &st.call_options;
+    c.warnings = &st.warnings;
+    c.fn = &p.fn;
+    c.mask = &lanes;
+    c.args.assign(site.args.size(), nullptr);
+    c.outs.assign(site.args.size(), nullptr);
+    for (size_t k = 0; k < site.args.size(); ++k) {
+        const CallArgument& a = site.args[k];
+        if (a.is_slot) {
+            read_slot(frame, p.layout.slots[a.slot], p.fn.slots[a.slot].type, width, args[k]);
+            if (a.out) c.outs[k] = &args[k];
+        } else {
+            read_value(frame + a.offset, a.type, width, args[k]);
+        }
+        c.args[k] = &args[k];
+    }
+    GroupOfOne group(p.fn, st.slot_values);
+    if (site.reads_globals || site.reads_shader) {
+        for (size_t s = 0; s < p.fn.slots.size(); ++s)
+            if (site.reads_shader || p.fn.slots[s].kind == ir::SlotKind::Global)
+                read_slot(frame, p.layout.slots[s], p.fn.slots[s].type, width, st.slot_values[s]);
+        c.slots = &st.slot_values;
+        if (site.reads_shader) c.group = &group;
+    }
+    Value<float> result;
+    if (!site.result.is_void()) {
+        result.init(site.result.kind, site.result.varying, uint32_t(width));
+        c.result = &result;
+    }
+    std::vector<uint32_t> counts;
+    if (site.random_site >= 0) {
+        // Per-point counts of this site, for the block's live lanes.
+        std::vector<uint32_t>& all = st.random_counts[size_t(site.random_site)];
+        counts.assign(size_t(width), 0);
+        for (uint32_t i = 0; i < st.block_count; ++i) counts[i] = all[st.block_start + i];
+        c.call_site = uint32_t(site.random_site);
+        c.counts = &counts;
+    }
+    site.fn(c);
+    if (site.random_site >= 0) {
+        std::vector<uint32_t>& all = st.random_counts[size_t(site.random_site)];
+        for (uint32_t i = 0; i < st.block_count; ++i) all[st.block_start + i] = counts[i];
+    }
+    for (size_t k = 0; k < site.args.size(); ++k) {
+        const CallArgument& a = site.args[k];
+        if (!a.is_slot || !a.out) continue;
+        const SlotStorage& storage = p.layout.slots[a.slot];
+        if (args[k].kind == ir::Kind::Str) {
+            for (uint32_t e = 0; e < args[k].elems; ++e)
+                store_pointer(frame + storage.offset + e * 8, intern(st, args[k].s[e]));
+        } else {
+            write_slot(args[k], storage, width, frame);
+        }
+    }
+    if (c.result) {
+        if (result.kind == ir::Kind::Str) store_pointer(frame + site.result_offset, intern(st, result.s[0]));
+        else write_value(result, width, frame + site.result_offset);
+    }
+}
+
+} // namespace
+
+void call_fallback(uint8_t* frame, void* state, uint32_t site) {
+    RunState& st = *static_cast<RunState*>(state);
+    try {
+        run_call(frame, st, site);
+    } catch (const std::exception& e) {
+        st.errors.push_back("@" + st.program->fn.name + ": " + st.program->sites[site].callee + ": " + e.what());
+    } catch (...) {
+        st.errors.push_back("@" + st.program->fn.name + ": " + st.program->sites[site].callee + " failed");
+    }
+}
+
+void loop_limit_reached(uint8_t*, void* state, uint32_t) {
+    static_cast<RunState*>(state)->loop_limit_hit = true;
+}
+
+} // namespace sljit::jit

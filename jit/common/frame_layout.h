@@ -1,0 +1,46 @@
+// Where everything of one W-lane block lives in the block frame: the slots (W floats per
+// component per element), the entry mask, the surface point for illuminate, call scratch.
+#pragma once
+
+#include "frontend/ir/ir.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sljit::jit {
+
+// One slot's storage. Numbers: component c of element e, lane l at
+//   offset + ((e * comps + c) * W + l) * 4   (the interpreter's Value layout with width W);
+// booleans: offset + (e * W + l) * 4, 0 or ~0; strings: offset + e * 8, a const std::string*
+// (null is the empty string). Uniform slots hold the same value in every lane.
+struct SlotStorage {
+    int32_t offset = 0;
+    uint32_t elems = 1;
+    int comps = 1;           // f32 1, v3 3, m44 16, b 1, str 1
+    uint32_t elem_bytes = 0; // distance between elements
+    uint32_t bytes = 0;
+};
+
+struct FrameLayout {
+    int width = 0;
+    std::vector<SlotStorage> slots; // by slot id
+    uint32_t params_end = 0;  // params come first: [0, params_end)
+    int32_t entry_mask = 0;   // mask.entry: the block's live lanes
+    int32_t surface_point = 0; // Ps (or P) for illuminate, 3 × W floats
+    int32_t reflection = 0;    // the surface's R for solar, 3 × W floats
+    int32_t loop_limit = 0;    // uint64_t: RunOptions::max_loop_iterations
+    int32_t scratch = 0;       // call arguments and results
+    uint32_t scratch_bytes = 0;
+    uint32_t total = 0;        // frame size, a multiple of 64
+
+    int32_t lane_bytes() const { return width * 4; }
+};
+
+// Lays out the slots of `fn` for W lanes, with scratch for its largest call (at least
+// kMinScratchVectors vectors, for the lowering's own helper calls). Returns false with a
+// message when the frame would be too large.
+constexpr uint32_t kMinScratchVectors = 32;
+bool layout_frame(const ir::Function& fn, int width, FrameLayout& out, std::string& error);
+
+} // namespace sljit::jit

@@ -1,0 +1,126 @@
+// Built-in calls: inline when inline_builtins.cpp has the callee, else through C++ — the
+// interpreter's own implementation run on the block's lanes (call_fallback.cpp): operands
+// spilled to the frame's scratch, the result reloaded from it.
+#include "jit/common/lowering.h"
+
+#include "jit/common/call_fallback.h"
+
+#include <algorithm>
+
+namespace sljit::jit {
+
+using ir::Kind;
+
+namespace {
+
+// Built-ins that read shading globals they are not passed (CallCtx::global).
+bool reads_globals(const std::string& callee) { return callee.rfind("faceforward.", 0) == 0; }
+// Message passing reads the parameters of a shader of the group; alone, the shader is its
+// own group (jit/interp/group_runner.cpp), so surface() in a surface reads its own.
+bool reads_shader(const std::string& callee) {
+    for (const char* p : {"surface.", "displacement.", "atmosphere."})
+        if (callee.rfind(p, 0) == 0) return true;
+    return false;
+}
+
+} // namespace
+
+void Lowering::lower_call(const ir::Inst& inst) {
+    if (lower_inline_builtin(inst)) return;
+    const auto& table = interp::builtin_table<float>();
+    auto it = table.find(inst.name);
+    if (it == table.end()) return fail("no implementation of built-in @" + inst.name);
+    CallSite site;
+    site.callee = inst.name;
+    site.fn = it->second;
+    site.reads_globals = reads_globals(inst.name);
+    site.reads_shader = reads_shader(inst.name);
+    if (auto r = random_sites_.find(&inst); r != random_sites_.end()) site.random_site = r->second;
+    if (inst.name.rfind("printf.", 0) == 0) {
+        site.uniform_print = true;
+        for (ir::ValueId v : inst.ops) site.uniform_print = site.uniform_print && !regs(v).type.varying;
+    }
+    emit_fallback(inst, std::move(site));
+}
+
+void Lowering::spill_value(ir::ValueId v, ir::Type t, int32_t offset) {
+    switch (t.kind) {
+    case Kind::B: ops_.store_mask(offset, mask(v)); break;
+    case Kind::Str: ops_.store_ptr(offset, ptr(v)); break;
+    default:
+        for (int c = 0; c < ir::component_count(t.kind); ++c)
+            ops_.store(offset + c * layout_.lane_bytes(), comp(v, c));
+        break;
+    }
+}
+
+void Lowering::reload_result(const ir::Inst& inst, int32_t offset) {
+    ValueRegs& v = def(inst);
+    switch (inst.type.kind) {
+    case Kind::B: v.mask = ops_.load_mask(offset); break;
+    case Kind::Str: v.ptr = ops_.load_ptr(offset); break;
+    default:
+        for (int c = 0; c < ir::component_count(inst.type.kind); ++c)
+            v.comps.push_back(ops_.load(offset + c * layout_.lane_bytes()));
+        break;
+    }
+}
+
+int32_t Lowering::emit_synthetic(CallSite site, const std::vector<SyntheticArg>& args, ir::Kind result, Mask lanes) {
+    int32_t at = layout_.scratch;
+    for (const SyntheticArg& a : args) {
+        CallArgument arg;
+        arg.type = ir::varying(a.kind);
+        arg.offset = at;
+        for (const Vec& v : a.comps) {
+            ops_.store(at, v);
+            at += layout_.lane_bytes();
+        }
+        site.args.push_back(arg);
+    }
+    site.mask_offset = at;
+    ops_.store_mask(at, lanes);
+    site.result = ir::varying(result);
+    site.result_offset = at + layout_.lane_bytes();
+    program_.sites.push_back(std::move(site));
+    ops_.call_helper(&call_fallback, uint32_t(program_.sites.size() - 1));
+    return program_.sites.back().result_offset;
+}
+
+void Lowering::emit_fallback(const ir::Inst& inst, CallSite site) {
+    std::vector<ir::Type> types;
+    for (ir::ValueId v : inst.ops) types.push_back(regs(v).type);
+    const size_t nargs = inst.ops.size() + inst.slot_args.size();
+    site.args.assign(nargs, CallArgument());
+    std::vector<bool> taken(nargs, false);
+    for (const ir::SlotArg& sa : inst.slot_args) {
+        if (sa.pos >= nargs || sa.slot >= fn_.slots.size()) return fail("bad slot argument of @" + inst.name);
+        site.args[sa.pos].is_slot = true;
+        site.args[sa.pos].out = sa.out;
+        site.args[sa.pos].slot = sa.slot;
+        taken[sa.pos] = true;
+    }
+    int32_t at = layout_.scratch;
+    size_t next = 0;
+    for (size_t k = 0; k < inst.ops.size(); ++k) {
+        while (next < nargs && taken[next]) ++next;
+        if (next >= nargs) return fail("too many arguments of @" + inst.name);
+        CallArgument& a = site.args[next++];
+        a.type = types[k];
+        a.offset = at;
+        spill_value(inst.ops[k], a.type, at);
+        at += std::max(1, ir::component_count(a.type.kind)) * layout_.lane_bytes();
+    }
+    site.mask_offset = at;
+    ops_.store_mask(at, inst.mask != ir::kNoValue ? mask(inst.mask) : entry_mask());
+    at += layout_.lane_bytes();
+    site.result = inst.type;
+    site.result_offset = at;
+    at += std::max(1, ir::component_count(inst.type.kind)) * layout_.lane_bytes();
+    if (uint32_t(at - layout_.scratch) > layout_.scratch_bytes) return fail("call scratch too small for @" + inst.name);
+    program_.sites.push_back(std::move(site));
+    ops_.call_helper(&call_fallback, uint32_t(program_.sites.size() - 1));
+    if (inst.has_result()) reload_result(inst, program_.sites.back().result_offset);
+}
+
+} // namespace sljit::jit

@@ -1,0 +1,112 @@
+// Control flow after the mask pass: every condition is uniform, so ifs and loops are
+// branches; break/continue/fnret/return that remain are uniform jumps. Lighting regions run
+// as jit/interp/executor.cpp runs them: illuminance sees no lights, illuminate/solar once.
+#include "jit/common/lowering.h"
+
+#include "jit/common/call_fallback.h"
+#include "jit/common/synthetic_builtins.h"
+
+namespace sljit::jit {
+
+using ir::Opcode;
+
+void Lowering::lower_if(const ir::Inst& inst) {
+    Label other = ops_.new_label(), done = ops_.new_label();
+    ops_.branch_if_none(mask(inst.ops[0]), other);
+    lower_region(inst.regions[0]);
+    if (!inst.regions[1].empty()) {
+        ops_.jump(done);
+        ops_.bind(other);
+        lower_region(inst.regions[1]);
+        ops_.bind(done);
+    } else {
+        ops_.bind(other);
+        ops_.bind(done);
+    }
+}
+
+// head: cond region; leave when false; count the iteration (a runaway loop ends the run,
+// as RunOptions::max_loop_iterations says); body; step: step region; back to head.
+void Lowering::lower_loop(const ir::Inst& inst) {
+    Label head = ops_.new_label();
+    LoopLabels labels{ops_.new_label(), ops_.new_label()};
+    Counter iterations = ops_.new_counter();
+    ops_.counter_reset(iterations);
+    ops_.bind(head);
+    cond_ = ir::kNoValue;
+    lower_region(inst.regions[0]);
+    if (cond_ == ir::kNoValue) return fail("loop without cond");
+    ops_.branch_if_none(mask(cond_), labels.end);
+    ops_.counter_step(iterations, layout_.loop_limit, loop_limit_);
+    uses_loop_limit_ = true;
+    loops_.push_back(labels);
+    lower_region(inst.regions[1]);
+    ops_.bind(labels.step);
+    lower_region(inst.regions[2]);
+    ops_.jump(head);
+    ops_.bind(labels.end);
+    loops_.pop_back();
+}
+
+// illuminate(from[, axis, angle]): L = Ps - from, lit where L is in the cone; solar(axis,
+// angle): L = solar_direction(R, axis, angle); solar(): L = -R; both light every lane. L is
+// stored on the region's lanes, and the body runs once with mask.light = the lit lanes of
+// the region (executor_lighting.cpp). A surface's illuminance sees no lights yet: the
+// generated code runs without a group, where the interpreter's loop runs zero times.
+void Lowering::lower_lighting(const ir::Inst& inst) {
+    if (inst.op == Opcode::Illuminance) return;
+    Label skip = ops_.new_label();
+    const bool has_region = inst.mask != ir::kNoValue;
+    Mask region = has_region ? mask(inst.mask) : entry_mask();
+    ops_.branch_if_none(region, skip);
+    const int32_t lane = layout_.lane_bytes();
+    auto reflection = [&] {
+        std::vector<Vec> r;
+        for (int c = 0; c < 3; ++c) r.push_back(ops_.load(layout_.reflection + c * lane));
+        return r;
+    };
+    auto operand = [&](size_t k) {
+        std::vector<Vec> v;
+        for (int c = 0; c < ir::component_count(regs(inst.ops[k]).kind); ++c) v.push_back(comp(inst.ops[k], c));
+        return v;
+    };
+    std::vector<Vec> light(3);
+    if (inst.op == Opcode::Illuminate) {
+        for (int c = 0; c < 3; ++c)
+            light[size_t(c)] = ops_.binary(BinaryOp::Sub, ops_.load(layout_.surface_point + c * lane), comp(inst.ops[0], c));
+    } else if (inst.ops.size() == 2) {
+        CallSite site;
+        site.callee = "$solar_direction";
+        site.fn = solar_builtin();
+        const int32_t at = emit_synthetic(std::move(site), {{ir::Kind::V3, reflection()}, {ir::Kind::V3, operand(0)}, {ir::Kind::F32, operand(1)}},
+                                          ir::Kind::V3, region);
+        for (int c = 0; c < 3; ++c) light[size_t(c)] = ops_.load(at + c * lane);
+    } else {
+        std::vector<Vec> r = reflection();
+        for (int c = 0; c < 3; ++c) light[size_t(c)] = ops_.unary(UnaryOp::Neg, r[size_t(c)]);
+    }
+    ir::SlotId l = fn_.find_slot("L");
+    if (l != ir::kNoSlot && fn_.slots[l].type == ir::varying(ir::Kind::V3)) {
+        for (int c = 0; c < 3; ++c) {
+            const int32_t at = layout_.slots[l].offset + c * lane;
+            if (has_region) ops_.store_masked(at, light[size_t(c)], mask(inst.mask));
+            else ops_.store(at, light[size_t(c)]);
+        }
+    }
+    Mask lit = region;
+    if (inst.op == Opcode::Illuminate && inst.ops.size() == 3) {
+        CallSite site;
+        site.callee = "$in_cone";
+        site.fn = cone_builtin();
+        const int32_t at = emit_synthetic(std::move(site), {{ir::Kind::V3, light}, {ir::Kind::V3, operand(1)}, {ir::Kind::F32, operand(2)}},
+                                          ir::Kind::B, region);
+        lit = ops_.mask_binary(MaskOp::And, ops_.load_mask(at), has_region ? mask(inst.mask) : entry_mask());
+    }
+    Mask saved = light_mask_;
+    light_mask_ = lit;
+    lower_region(inst.regions[0]);
+    light_mask_ = saved;
+    ops_.bind(skip);
+}
+
+} // namespace sljit::jit

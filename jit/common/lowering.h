@@ -1,0 +1,106 @@
+// IR → vector ops: lowers one masked ir::Function onto a VectorOps emitter, W lanes of one
+// block at a time. Values become virtual registers, slots live in the block frame, uniform
+// control flow becomes branches, calls go inline (inline_builtins.cpp) or to C++.
+#pragma once
+
+#include "jit/common/program.h"
+#include "jit/common/vector_ops.h"
+
+#include <array>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace sljit::jit {
+
+class Lowering {
+public:
+    // program.fn and program.layout are set; lowering adds call sites and strings.
+    Lowering(ShaderProgram& program, VectorOps& ops);
+
+    // Each emits one function `void f(uint8_t* frame, RunState* state)`: every parameter
+    // initializer in slot order, each followed by its override; then the body.
+    void lower_init();
+    void lower_body();
+
+    // What went wrong (IR the verifier would reject); empty when fine.
+    const std::vector<std::string>& errors() const { return errors_; }
+
+private:
+    // An SSA value: numeric components, a mask, or a string pointer. Constants stay
+    // immediate and are materialized at each use (no register lives across calls for them).
+    struct ValueRegs {
+        ir::Kind kind = ir::Kind::Void;
+        ir::Type type;
+        bool is_const = false;
+        std::array<float, 16> constant{};
+        bool const_bool = false;
+        const std::string* const_string = nullptr;
+        std::vector<Vec> comps;
+        Mask mask;
+        Ptr ptr;
+    };
+    struct LoopLabels {
+        Label step, end;
+    };
+
+    // lowering.cpp: values and pure operators
+    void lower_region(const ir::Region& r);
+    void lower_inst(const ir::Inst& inst);
+    void lower_pure(const ir::Inst& inst);
+    void lower_equal(const ir::Inst& inst);
+    ValueRegs& def(const ir::Inst& inst);
+    Vec comp(ir::ValueId v, int c);
+    Mask mask(ir::ValueId v);
+    Ptr ptr(ir::ValueId v);
+    const ValueRegs& regs(ir::ValueId v);
+    void set_vecs(const ir::Inst& inst, std::vector<Vec> comps);
+    Mask entry_mask();
+    void fail(const std::string& message);
+
+    // lower_memory.cpp: slots
+    void lower_load(const ir::Inst& inst);
+    void lower_store(const ir::Inst& inst);
+    void lower_load_elem(const ir::Inst& inst);
+    void lower_store_elem(const ir::Inst& inst);
+    // The mask a store to `slot` honours: invalid for none (uniform slot, or no mask).
+    Mask store_mask(const ir::Inst& inst, const ir::Slot& slot);
+
+    // lower_control.cpp: structured control flow and lighting regions
+    void lower_if(const ir::Inst& inst);
+    void lower_loop(const ir::Inst& inst);
+    void lower_lighting(const ir::Inst& inst);
+
+    // lower_calls.cpp: built-in calls
+    void lower_call(const ir::Inst& inst);
+    // Spills the operands to scratch, calls `site` through call_fallback, reloads the result.
+    void emit_fallback(const ir::Inst& inst, CallSite site);
+    void spill_value(ir::ValueId v, ir::Type t, int32_t offset);
+    // A call to a synthetic built-in on varying arguments given as registers; returns the
+    // frame offset of its result.
+    struct SyntheticArg {
+        ir::Kind kind;
+        std::vector<Vec> comps;
+    };
+    int32_t emit_synthetic(CallSite site, const std::vector<SyntheticArg>& args, ir::Kind result, Mask lanes);
+    void reload_result(const ir::Inst& inst, int32_t offset);
+    // inline_builtins.cpp: true when the callee was emitted inline.
+    bool lower_inline_builtin(const ir::Inst& inst);
+
+    ShaderProgram& program_;
+    const ir::Function& fn_;
+    const FrameLayout& layout_;
+    VectorOps& ops_;
+    std::vector<ValueRegs> values_;
+    std::vector<LoopLabels> loops_;
+    std::vector<Label> fnblock_ends_;
+    Mask light_mask_;            // mask.light of the lighting body being lowered
+    ir::ValueId cond_ = ir::kNoValue; // operand of the last `cond`
+    Label loop_limit_;           // reached when a loop runs too long
+    bool uses_loop_limit_ = false;
+    // random(): the interpreter's call-site index (ir::walk order, lighting bodies included).
+    std::unordered_map<const ir::Inst*, int> random_sites_;
+    std::vector<std::string> errors_;
+};
+
+} // namespace sljit::jit

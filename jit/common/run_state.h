@@ -1,0 +1,31 @@
+// The state one run() shares with the generated code and the C++ helpers it calls: run
+// options, the block being shaded, random() counters, strings made at run time, errors.
+#pragma once
+
+#include "jit/common/program.h"
+#include "jit/interp/interpreter.h"
+
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace sljit::jit {
+
+struct RunState {
+    const ShaderProgram* program = nullptr;
+    const interp::RunOptions* user_options = nullptr; // params overrides
+    interp::RunOptions call_options; // what built-ins see: first_point_index per block, no params
+    size_t batch_count = 0;
+    uint32_t block_start = 0;
+    uint32_t block_count = 0; // live lanes of this block
+
+    std::vector<std::vector<uint32_t>> random_counts; // [random site][point of the batch]
+    std::vector<uint32_t> prints_total, prints_block;  // uniform printf runs, per call site
+    std::deque<std::string> arena;                     // string results (stable addresses)
+    std::vector<interp::Value<float>> slot_values;     // globals, for CallCtx::global
+    std::vector<std::string> errors;
+    std::vector<std::string> warnings;
+    bool loop_limit_hit = false;
+};
+
+} // namespace sljit::jit

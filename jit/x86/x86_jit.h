@@ -1,0 +1,61 @@
+// The x86-64 JIT backends: a masked ir::Function compiled to AVX2 (8 lanes) or AVX-512 (16
+// lanes) machine code with asmjit, run on a sljit::Batch with interp::run's contract.
+#pragma once
+
+#include "frontend/ir/ir.h"
+#include "jit/interp/interpreter.h"
+#include "sljit/batch.h"
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sljit::jit {
+struct ShaderProgram;
+}
+
+namespace sljit::x86 {
+
+enum class Target { Avx2, Avx512 };
+
+// Whether this CPU runs code for the target (cpuid): AVX2 needs AVX2 and FMA; AVX-512
+// needs AVX-512 F, DQ, BW and VL. Code for a target the CPU lacks is never run.
+bool cpu_has(Target t);
+const char* target_name(Target t); // "avx2", "avx512"
+
+// A compiled shader. Immutable once compiled; run() is thread-safe (each run has its own
+// frame and state). The machine code is released when the Shader is destroyed.
+class Shader {
+public:
+    // Null, with messages in `errors`, when the function cannot be compiled (not masked, a
+    // built-in without implementation, a frame too large, the CPU lacks the target).
+    static std::unique_ptr<Shader> compile(const ir::Function& fn, Target t, std::vector<std::string>& errors);
+    ~Shader();
+    Shader(const Shader&) = delete;
+    Shader& operator=(const Shader&) = delete;
+
+    // interp::run's contract: globals from the batch (missing P an error, Cs/Os default 1,
+    // others 0), parameter overrides after each initializer, stored globals and numeric
+    // output parameters written back, random() keyed as the interpreter keys it, the loop
+    // limit. Returns the errors; empty means success.
+    std::vector<std::string> run(Batch& batch, const interp::RunOptions& options) const;
+
+    Target target() const { return target_; }
+    size_t code_size() const { return code_size_; } // bytes of machine code
+    int spill_count() const { return spill_count_; } // stack slots the allocator used
+
+private:
+    Shader() = default;
+    struct Code;
+    Target target_ = Target::Avx2;
+    std::unique_ptr<jit::ShaderProgram> program_;
+    std::unique_ptr<Code> code_;
+    size_t code_size_ = 0;
+    int spill_count_ = 0;
+};
+
+// Convenience for differential tests: compile + run, errors from either.
+std::vector<std::string> run(const ir::Function& fn, Target t, Batch& batch, const interp::RunOptions& options);
+
+} // namespace sljit::x86

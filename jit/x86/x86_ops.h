@@ -1,0 +1,104 @@
+// The x86-64 emitter of the vector ops (jit/common/vector_ops.h) on asmjit's x86::Compiler,
+// whose register allocator places the virtual registers: AVX2 with 8-lane ymm and ymm lane
+// masks, AVX-512 with 16-lane zmm and k-register masks.
+#pragma once
+
+#include "jit/common/vector_ops.h"
+
+#include <asmjit/x86.h>
+
+#include <vector>
+
+namespace sljit::x86 {
+
+class X86Ops final : public jit::VectorOps {
+public:
+    X86Ops(asmjit::x86::Compiler& cc, bool avx512) : cc_(cc), avx512_(avx512) {}
+
+    int width() const override { return avx512_ ? 16 : 8; }
+    // The entry label of each function begun so far, in order.
+    const std::vector<asmjit::Label>& function_labels() const { return functions_; }
+    // After finalize: the stack bytes the functions use (the allocator's spill slots and
+    // the scatter blocks).
+    int stack_bytes() const;
+
+    void begin_function() override;
+    void end_function() override;
+    jit::Label exit_label() override { return exit_; }
+
+    jit::Vec broadcast(float x) override;
+    jit::Vec load(int32_t offset) override;
+    void store(int32_t offset, jit::Vec v) override;
+    void store_masked(int32_t offset, jit::Vec v, jit::Mask m) override;
+    jit::Mask load_mask(int32_t offset) override;
+    void store_mask(int32_t offset, jit::Mask v) override;
+    void store_mask_masked(int32_t offset, jit::Mask v, jit::Mask m) override;
+    jit::Ptr load_ptr(int32_t offset) override;
+    void store_ptr(int32_t offset, jit::Ptr p) override;
+    jit::Ptr const_ptr(const void* p) override;
+
+    jit::Vec elem_offsets(jit::Vec index, uint32_t count, uint32_t elem_bytes) override;
+    jit::Vec gather(int32_t base, jit::Vec offsets) override;
+    void scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) override;
+    jit::Ptr load_ptr_indexed(int32_t base, jit::Vec offsets) override;
+    void store_ptr_indexed(int32_t base, jit::Vec offsets, jit::Ptr p) override;
+
+    jit::Vec binary(jit::BinaryOp op, jit::Vec a, jit::Vec b) override;
+    jit::Vec unary(jit::UnaryOp op, jit::Vec a) override;
+    jit::Vec fma(jit::Vec a, jit::Vec b, jit::Vec c) override;
+    jit::Mask compare(jit::CmpOp op, jit::Vec a, jit::Vec b) override;
+    jit::Vec select(jit::Mask m, jit::Vec a, jit::Vec b) override;
+
+    jit::Mask mask_const(bool value) override;
+    jit::Mask mask_binary(jit::MaskOp op, jit::Mask a, jit::Mask b) override;
+    jit::Mask mask_not(jit::Mask a) override;
+    jit::Mask mask_select(jit::Mask c, jit::Mask a, jit::Mask b) override;
+    jit::Mask mask_any(jit::Mask m) override;
+    jit::Mask mask_all(jit::Mask m) override;
+    jit::Ptr ptr_select(jit::Mask uniform_cond, jit::Ptr a, jit::Ptr b) override;
+
+    jit::Label new_label() override;
+    void bind(jit::Label l) override;
+    void jump(jit::Label l) override;
+    void branch_if_none(jit::Mask m, jit::Label l) override;
+
+    jit::Counter new_counter() override;
+    void counter_reset(jit::Counter c) override;
+    void counter_step(jit::Counter c, int32_t limit_offset, jit::Label exceeded) override;
+
+    void call_helper(jit::HelperFn fn, uint32_t site) override;
+
+private:
+    using Vec = asmjit::x86::Vec;
+    using KReg = asmjit::x86::KReg;
+    using Gp = asmjit::x86::Gp;
+    using Mem = asmjit::x86::Mem;
+
+    Vec new_vec();
+    jit::Vec add(Vec v);
+    jit::Mask add_vmask(Vec v); // AVX2: a ymm of 0 / ~0 lanes
+    jit::Mask add_kmask(KReg k); // AVX-512
+    Vec& vec(jit::Vec v) { return vecs_[v.id]; }
+    Vec& vmask(jit::Mask m) { return vmasks_[m.id]; }
+    KReg& kmask(jit::Mask m) { return kmasks_[m.id]; }
+    Mem frame(int32_t offset) const;
+    Vec all_ones(); // AVX2: every bit set
+    KReg k_all();   // AVX-512: every lane set
+    Gp mask_bits(jit::Mask m); // one bit per lane in a general register
+    jit::Mask mask_from_flag(asmjit::x86::CondCode cc); // uniform: every lane = the flag
+
+    asmjit::x86::Compiler& cc_;
+    bool avx512_;
+    Gp frame_, state_;
+    jit::Label exit_;
+    std::vector<asmjit::Label> functions_;
+    std::vector<asmjit::FuncNode*> func_nodes_;
+    std::vector<Vec> vecs_;
+    std::vector<Vec> vmasks_;
+    std::vector<KReg> kmasks_;
+    std::vector<Gp> ptrs_;
+    std::vector<Gp> counters_;
+    std::vector<asmjit::Label> labels_;
+};
+
+} // namespace sljit::x86

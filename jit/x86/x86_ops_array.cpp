@@ -1,0 +1,101 @@
+// X86Ops array access: per-lane element offsets, gathers (AVX2 and AVX-512), scatters
+// (AVX-512 vscatterdps; AVX2 has none, so lane by lane through a stack block).
+#include "jit/x86/x86_ops.h"
+
+namespace sljit::x86 {
+
+using namespace asmjit;
+using namespace asmjit::x86;
+
+// clamp(trunc(index), 0, count - 1) with NaN → 0, in float first (index > 0 is false for NaN
+// and negatives; min against count - 1 keeps the conversion in range), then
+// index * elem_bytes + lane * 4.
+jit::Vec X86Ops::elem_offsets(jit::Vec index, uint32_t count, uint32_t elem_bytes) {
+    jit::Vec zero = broadcast(0.0f);
+    jit::Vec positive = select(compare(jit::CmpOp::Gt, index, zero), index, zero);
+    Vec clamped = new_vec();
+    cc_.vminps(clamped, vec(positive), vec(broadcast(float(count - 1))));
+    Vec i = new_vec();
+    cc_.vcvttps2dq(i, clamped);
+    Mem stride = cc_.newConst(ConstPoolScope::kLocal, &elem_bytes, 4);
+    Vec s = new_vec();
+    cc_.vpbroadcastd(s, stride);
+    cc_.vpmulld(i, i, s);
+    int32_t lanes[16];
+    for (int l = 0; l < 16; ++l) lanes[l] = l * 4;
+    Mem lane_offsets = cc_.newConst(ConstPoolScope::kLocal, lanes, size_t(width()) * 4);
+    cc_.vpaddd(i, i, lane_offsets);
+    return add(i);
+}
+
+// The destination is zeroed first so that it is live into the gather: the allocator then
+// keeps it apart from the index and the mask, as the instruction requires.
+jit::Vec X86Ops::gather(int32_t base, jit::Vec offsets) {
+    Vec d = new_vec();
+    cc_.vxorps(d, d, d);
+    Mem at = ptr(frame_, vec(offsets), 0, base);
+    if (avx512_) {
+        KReg k = k_all();
+        cc_.k(k).vgatherdps(d, at);
+    } else {
+        Vec m = all_ones();
+        cc_.vgatherdps(d, at, m);
+    }
+    return add(d);
+}
+
+void X86Ops::scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) {
+    if (avx512_) {
+        KReg k = cc_.newKw();
+        if (m.valid()) cc_.kmovw(k, kmask(m));
+        else cc_.kxnorw(k, k, k);
+        cc_.k(k).vscatterdps(ptr(frame_, vec(offsets), 0, base), vec(v));
+        return;
+    }
+    const int w = width();
+    Mem block = cc_.newStack(uint32_t(w) * 4 * 3, 32);
+    Mem offs = block, vals = block, lanes = block;
+    vals.addOffset(w * 4);
+    lanes.addOffset(w * 8);
+    cc_.vmovups(offs, vec(offsets));
+    cc_.vmovups(vals, vec(v));
+    if (m.valid()) cc_.vmovups(lanes, vmask(m));
+    Gp off = cc_.newUInt64(), x = cc_.newUInt32();
+    for (int l = 0; l < w; ++l) {
+        Label skip = cc_.newLabel();
+        if (m.valid()) {
+            Mem lane = lanes;
+            lane.addOffset(l * 4);
+            lane.setSize(4);
+            cc_.cmp(lane, 0);
+            cc_.je(skip);
+        }
+        Mem o = offs, val = vals;
+        o.addOffset(l * 4);
+        o.setSize(4);
+        val.addOffset(l * 4);
+        val.setSize(4);
+        cc_.mov(off.r32(), o); // offsets are non-negative: zero extension is right
+        cc_.mov(x, val);
+        cc_.mov(dword_ptr(frame_, off, 0, base), x);
+        cc_.bind(skip);
+    }
+}
+
+// Pointer arrays are uniform: lane 0's offset, which has no lane term, selects the element.
+jit::Ptr X86Ops::load_ptr_indexed(int32_t base, jit::Vec offsets) {
+    Gp off = cc_.newUInt64();
+    cc_.vmovd(off.r32(), vec(offsets).xmm());
+    Gp p = cc_.newIntPtr();
+    cc_.mov(p, qword_ptr(frame_, off, 0, base));
+    ptrs_.push_back(p);
+    return jit::Ptr{uint32_t(ptrs_.size() - 1)};
+}
+
+void X86Ops::store_ptr_indexed(int32_t base, jit::Vec offsets, jit::Ptr p) {
+    Gp off = cc_.newUInt64();
+    cc_.vmovd(off.r32(), vec(offsets).xmm());
+    cc_.mov(qword_ptr(frame_, off, 0, base), ptrs_[p.id]);
+}
+
+} // namespace sljit::x86

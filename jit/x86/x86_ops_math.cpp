@@ -1,0 +1,90 @@
+// X86Ops arithmetic, comparisons and selects: the same instructions on ymm (AVX2) and zmm
+// (AVX-512); comparisons write a lane-mask ymm or a k register.
+#include "jit/x86/x86_ops.h"
+
+namespace sljit::x86 {
+
+using namespace asmjit;
+using namespace asmjit::x86;
+
+namespace {
+// vcmpps predicates: ordered and signalling for < <= > >= (false with NaN), ordered quiet
+// equality, unordered quiet inequality (true with NaN: ne = not eq).
+uint32_t predicate(jit::CmpOp op) {
+    switch (op) {
+    case jit::CmpOp::Lt: return 0x01; // LT_OS
+    case jit::CmpOp::Le: return 0x02; // LE_OS
+    case jit::CmpOp::Gt: return 0x0E; // GT_OS
+    case jit::CmpOp::Ge: return 0x0D; // GE_OS
+    case jit::CmpOp::Eq: return 0x00; // EQ_OQ
+    case jit::CmpOp::Ne: return 0x04; // NEQ_UQ
+    }
+    return 0;
+}
+} // namespace
+
+jit::Vec X86Ops::binary(jit::BinaryOp op, jit::Vec a, jit::Vec b) {
+    Vec d = new_vec();
+    switch (op) {
+    case jit::BinaryOp::Add: cc_.vaddps(d, vec(a), vec(b)); break;
+    case jit::BinaryOp::Sub: cc_.vsubps(d, vec(a), vec(b)); break;
+    case jit::BinaryOp::Mul: cc_.vmulps(d, vec(a), vec(b)); break;
+    case jit::BinaryOp::Div: cc_.vdivps(d, vec(a), vec(b)); break;
+    // minps x, y = x < y ? x : y, so minps b, a = b < a ? b : a: the IR's fmin exactly.
+    case jit::BinaryOp::Min: cc_.vminps(d, vec(b), vec(a)); break;
+    case jit::BinaryOp::Max: cc_.vmaxps(d, vec(b), vec(a)); break;
+    }
+    return add(d);
+}
+
+jit::Vec X86Ops::unary(jit::UnaryOp op, jit::Vec a) {
+    Vec d = new_vec();
+    switch (op) {
+    case jit::UnaryOp::Neg: cc_.vxorps(d, vec(a), vec(broadcast(-0.0f))); break;
+    case jit::UnaryOp::Abs: {
+        Vec m = all_ones();
+        cc_.vpsrld(m, m, 1); // 0x7fffffff
+        cc_.vandps(d, vec(a), m);
+        break;
+    }
+    case jit::UnaryOp::Sqrt: cc_.vsqrtps(d, vec(a)); break;
+    // Rounding control 1 floor, 2 ceil, 3 trunc, 0 nearest even; 8 suppresses inexact.
+    case jit::UnaryOp::Floor:
+    case jit::UnaryOp::Ceil:
+    case jit::UnaryOp::Trunc:
+    case jit::UnaryOp::RoundEven: {
+        const uint32_t mode = op == jit::UnaryOp::Floor ? 1 : op == jit::UnaryOp::Ceil ? 2 : op == jit::UnaryOp::Trunc ? 3 : 0;
+        if (avx512_) cc_.vrndscaleps(d, vec(a), imm(mode | 8));
+        else cc_.vroundps(d, vec(a), imm(mode | 8));
+        break;
+    }
+    }
+    return add(d);
+}
+
+jit::Vec X86Ops::fma(jit::Vec a, jit::Vec b, jit::Vec c) {
+    Vec d = new_vec();
+    cc_.vmovaps(d, vec(a));
+    cc_.vfmadd213ps(d, vec(b), vec(c)); // d = d * b + c
+    return add(d);
+}
+
+jit::Mask X86Ops::compare(jit::CmpOp op, jit::Vec a, jit::Vec b) {
+    if (avx512_) {
+        KReg k = cc_.newKw();
+        cc_.vcmpps(k, vec(a), vec(b), imm(predicate(op)));
+        return add_kmask(k);
+    }
+    Vec m = new_vec();
+    cc_.vcmpps(m, vec(a), vec(b), imm(predicate(op)));
+    return add_vmask(m);
+}
+
+jit::Vec X86Ops::select(jit::Mask m, jit::Vec a, jit::Vec b) {
+    Vec d = new_vec();
+    if (avx512_) cc_.k(kmask(m)).vblendmps(d, vec(b), vec(a)); // k ? a : b
+    else cc_.vblendvps(d, vec(b), vec(a), vmask(m));          // m ? a : b
+    return add(d);
+}
+
+} // namespace sljit::x86
