@@ -1,0 +1,55 @@
+// The kernels the runtime report measures: for each, how to sample its inputs, its float
+// reference (timed as the scalar baseline) and its double reference (the error oracle).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "runtime/simd/kernels.h"
+
+namespace sljit::bench {
+
+// One point's argument components (uint32 bits for random) and results.
+using SampleFn = void (*)(std::mt19937& rng, float* in);
+using FloatRefFn = void (*)(const float* in, float* out);
+using DoubleRefFn = void (*)(const float* in, double* out);
+
+// How a case finds its kernel: by callee name, or through one of the typed lookups.
+enum class Lookup { Named, Spline, Filterstep, Ctransform };
+
+struct ReportCase {
+    std::string name;   // what the table shows, e.g. "noise 3-D"
+    std::string callee; // the mangled callee (or the spline / filter / space pair)
+    std::string domain; // the sampled domain, in words
+    int in = 0, out = 0;
+    SampleFn sample = nullptr;
+    FloatRefFn float_ref = nullptr;
+    DoubleRefFn double_ref = nullptr;
+    Lookup lookup = Lookup::Named;
+    int selector = 0;           // spline basis (+8: triple knots), filter, or from·6 + to
+    uint32_t knot_count = 0;    // spline only
+    bool integer_result = false; // cellnoise, random: errors are exact bit counts
+};
+
+// The kernel of a case for a target and tier (null when absent); spline kernels come back
+// through `spline`.
+rt::Kernel find_case_kernel(const ReportCase& c, rt::Target t, rt::Precision p,
+                            rt::SplineKernel* spline);
+
+// Every case, grouped: noise family, math, then spline, filterstep, transforms, colour.
+std::vector<ReportCase> noise_cases();
+std::vector<ReportCase> math_cases();
+std::vector<ReportCase> geometry_cases();
+
+ReportCase make_case(std::string name, std::string callee, std::string domain, int in, int out,
+                     SampleFn sample, FloatRefFn float_ref, DoubleRefFn double_ref,
+                     bool integer_result = false);
+
+// Shared sampling: uniform on [lo, hi], and one draw in 16 replaced by an extreme value
+// (±1e7, ±1e20, ±Inf, NaN, denormals, ±0, huge negatives).
+float sample_value(std::mt19937& rng, float lo, float hi);
+inline constexpr const char* kExtremesNote = "1/16 of values extreme (±1e7, ±1e20, ±Inf, NaN, denormal, 0)";
+
+} // namespace sljit::bench
