@@ -30,6 +30,24 @@ private:
     bool double_;
 };
 
+class InterpGroupShader final : public CompiledShader {
+public:
+    InterpGroupShader(Group g, bool dbl) : group_(std::move(g)), double_(dbl) {}
+    std::vector<std::string> run(Batch& batch, const interp::RunOptions& options) const override {
+        if (double_) return {kWrongPrecision};
+        return interp::run_group(group_, batch, options);
+    }
+    std::vector<std::string> run(BatchD& batch, const interp::RunOptions& options) const override {
+        if (!double_) return {kWrongPrecision};
+        return interp::run_group(group_, batch, options);
+    }
+    bool is_double() const override { return double_; }
+
+private:
+    Group group_;
+    bool double_;
+};
+
 #if SLJIT_HAVE_X86_JIT
 bool x86_target(const std::string& name, x86::Target& out) {
     if (name == "avx2") out = x86::Target::Avx2;
@@ -106,6 +124,37 @@ std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, con
 #else
     return nullptr;
 #endif
+}
+
+std::unique_ptr<CompiledShader> compile_group_for_backend(const std::string& name, const Group& group,
+                                                          std::vector<std::string>& errors) {
+    std::string why;
+    if (!backend_available(name, why)) {
+        errors.push_back(why);
+        return nullptr;
+    }
+    for (const std::string& e : check_group(group)) errors.push_back(e);
+    if (!errors.empty()) return nullptr;
+    if (name == "interp" || name == "interp64") {
+        auto check = [&](const GroupShader* s) {
+            if (!s) return;
+            for (const std::string& m : interp::missing_builtins(s->function))
+                errors.push_back("the interpreter has no implementation of @" + m);
+        };
+        check(group.displacement ? &*group.displacement : nullptr);
+        check(group.surface ? &*group.surface : nullptr);
+        check(group.atmosphere ? &*group.atmosphere : nullptr);
+        for (const GroupShader& l : group.lights) check(&l);
+        if (!errors.empty()) return nullptr;
+        return std::make_unique<InterpGroupShader>(group, name == "interp64");
+    }
+    bool lone_surface = group.surface && group.lights.empty() && !group.displacement && !group.atmosphere;
+    if (!lone_surface || !group.surface->params.empty()) {
+        errors.push_back("the " + name + " backend runs a lone surface shader only, not yet a group "
+                         "with lights, displacement or atmosphere (use interp)");
+        return nullptr;
+    }
+    return compile_for_backend(name, group.surface->function, errors);
 }
 
 } // namespace sljit::cli

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "frontend/ir/ir.h"
+#include "jit/group.h"
 #include "jit/interp/interpreter.h"
 #include "sljit/batch.h"
 
@@ -33,5 +34,9 @@ bool backend_available(const std::string& name, std::string& why);
 // Compiles `fn` for the backend; null with messages in `errors` on failure.
 std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, const ir::Function& fn,
                                                     std::vector<std::string>& errors);
+// The same for a shader group (a surface with lights, displacement, atmosphere). The x86
+// backends run a lone surface only, for now: anything more is an error that says so.
+std::unique_ptr<CompiledShader> compile_group_for_backend(const std::string& name, const Group& group,
+                                                          std::vector<std::string>& errors);
 
 } // namespace sljit::cli

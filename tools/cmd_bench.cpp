@@ -5,10 +5,12 @@
 #include "tools/bench/slices.h"
 #include "tools/cli_options.h"
 #include "tools/grid.h"
+#include "tools/group_options.h"
 #include "tools/link_options.h"
 #include "tools/run_output.h"
 
 #include <atomic>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
@@ -23,6 +25,8 @@ struct BenchArgs {
     GridSize grid{1024, 1024};
     std::vector<std::string> backends; // empty: every one that runs here
     std::vector<std::pair<std::string, std::string>> sets;
+    std::vector<ShaderSpec> lights;
+    std::optional<ShaderSpec> displacement, atmosphere;
     int compile_repeats = 25;
     int runs = 3;
     int threads = 1;
@@ -86,6 +90,20 @@ bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
         } else if (!a.bad) {
             a.sets.emplace_back(s.substr(0, eq), s.substr(eq + 1));
         }
+    } else if (arg == "--light" || arg == "--displacement" || arg == "--atmosphere") {
+        std::string text = value();
+        ShaderSpec spec;
+        std::string error;
+        if (!a.bad && !parse_shader_spec(text, spec, error)) {
+            std::fprintf(stderr, "sljit --bench: %s %s: %s\n", arg.c_str(), text.c_str(), error.c_str());
+            a.bad = true;
+        } else if (arg == "--light") {
+            a.lights.push_back(std::move(spec));
+        } else if (arg == "--displacement") {
+            a.displacement = std::move(spec);
+        } else {
+            a.atmosphere = std::move(spec);
+        }
     } else if (arg == "--repeat") {
         number(1, 100000, n);
         a.compile_repeats = int(n);
@@ -109,7 +127,9 @@ bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
 
 const char* kUsage =
     "usage: sljit --bench FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
-    "                     [--set name=value]... [--backend NAME]... [--threads N]\n"
+    "                     [--set name=value]... [--light L.sl[:name=value,...]]...\n"
+    "                     [--displacement D.sl[:...]] [--atmosphere A.sl[:...]]\n"
+    "                     [--backend NAME]... [--threads N]\n"
     "                     [--repeat N] [--runs N] [--batch POINTS] [--no-specialize] [--json]\n";
 
 struct BackendFigures {
@@ -290,12 +310,34 @@ int cmd_bench(int argc, char** argv) {
         opts.params[name] = value;
     }
 
-    // The link step, timed over the same repetitions; what it leaves out is reported.
+    // The other shaders of the group, when there are any; the surface is then its surface.
+    std::optional<Group> group;
+    if (!a.lights.empty() || a.displacement || a.atmosphere) {
+        if (fn->kind != ir::ShaderKind::Surface) {
+            std::fprintf(stderr, "sljit --bench: --light, --displacement and --atmosphere go with "
+                                 "a surface shader\n");
+            return 2;
+        }
+        group.emplace();
+        for (const ShaderSpec& spec : a.lights)
+            if (!load_group_shader(spec, ir::ShaderKind::Light, "--light", a.common,
+                                   group->lights.emplace_back()))
+                return 1;
+        if (a.displacement && !load_group_shader(*a.displacement, ir::ShaderKind::Displacement,
+                                                 "--displacement", a.common, group->displacement.emplace()))
+            return 1;
+        if (a.atmosphere && !load_group_shader(*a.atmosphere, ir::ShaderKind::Volume,
+                                               "--atmosphere", a.common, group->atmosphere.emplace()))
+            return 1;
+    }
+
+    // The link step, timed over the same repetitions; what it leaves out is reported. In a
+    // group the other shaders may read any output (message passing), so all are kept.
     LinkFigures link;
     ir::Function linked = *fn;
     if (a.specialize) {
         std::vector<std::string> outputs = default_outputs(fn->kind);
-        link::LinkOptions lo = link_options(*fn, opts.params, &outputs);
+        link::LinkOptions lo = link_options(*fn, opts.params, group ? nullptr : &outputs);
         std::vector<double> us;
         link::LinkReport report;
         for (int r = 0; r < a.compile_repeats; ++r) {
@@ -312,6 +354,17 @@ int cmd_bench(int argc, char** argv) {
         link.us = summarize(us);
         link.left_out = describe(report);
         fn = &linked;
+        if (group)
+            for (GroupShader& light : group->lights) {
+                link::LinkReport r = link::link_shader(
+                    light.function, link_options(light.function, light.params, nullptr));
+                for (const std::string& e : r.errors) std::fprintf(stderr, "sljit --bench: %s\n", e.c_str());
+                if (!r.errors.empty()) return 1;
+            }
+    }
+    if (group) {
+        group->surface = GroupShader{*fn, std::move(opts.params)};
+        opts.params.clear();
     }
 
     std::vector<std::string> names = a.backends;
@@ -328,7 +381,8 @@ int cmd_bench(int argc, char** argv) {
         for (int r = 0; r < a.compile_repeats; ++r) {
             std::vector<std::string> errors;
             double t0 = now_seconds();
-            shader = compile_for_backend(name, *fn, errors);
+            shader = group ? compile_group_for_backend(name, *group, errors)
+                           : compile_for_backend(name, *fn, errors);
             us.push_back((now_seconds() - t0) * 1e6);
             if (!shader) {
                 f.error = errors.empty() ? "compile failed" : errors.front();
