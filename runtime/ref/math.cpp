@@ -2,6 +2,7 @@
 #include "runtime/ref/math.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace sljit::ref {
 
@@ -112,11 +113,23 @@ template <typename T> T distance(const Vec3<T>& a, const Vec3<T>& b) {
 // would be noise or NaN; a backend running with denormals flushed (FTZ/DAZ) still agrees on
 // which vectors count as zero.
 // The divisions are per component (not a multiply by 1/length) for the last bit.
+// A squared length that overflows (|v| above about 1.8e19 in float) still has a direction:
+// v is scaled by a power of two (exact) and measured again; if it still overflows (an
+// infinite component) the result is (0,0,0) like any other length that is not a number.
+// The scale, 2^-80 in float and 2^-640 in double (5/8 of the exponent range), keeps 3·max²
+// finite and the square of the smallest overflowing length normal.
 template <typename T> Vec3<T> normalize(const Vec3<T>& v) {
-    T d = dot(v, v);
-    if (!(d >= T(kSmallestNormal))) return {T(0), T(0), T(0)};
+    constexpr T kInf = std::numeric_limits<T>::infinity();
+    constexpr T kScale = std::is_same_v<T, float> ? T(0x1p-80) : T(0x1p-640);
+    Vec3<T> w = v;
+    T d = dot(w, w);
+    if (d == kInf) {
+        w = v * kScale;
+        d = dot(w, w);
+    }
+    if (!(d >= T(kSmallestNormal)) || d == kInf) return {T(0), T(0), T(0)};
     T len = std::sqrt(d);
-    return {v.x / len, v.y / len, v.z / len};
+    return {w.x / len, w.y / len, w.z / len};
 }
 
 template <typename T> Vec3<T> faceforward(const Vec3<T>& n, const Vec3<T>& i, const Vec3<T>& nref) {

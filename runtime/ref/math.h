@@ -36,7 +36,9 @@ template <typename T> Vec3<T> mix(const Vec3<T>& a, const Vec3<T>& b, const Vec3
 template <typename T> T length(const Vec3<T>& v);
 template <typename T> T distance(const Vec3<T>& a, const Vec3<T>& b);
 // (0,0,0) when the squared length is below the smallest normal float (zero, denormal-length
-// vectors, and anything whose squared length underflows) or NaN.
+// vectors, and anything whose squared length underflows) or NaN, or when a component is
+// infinite. A finite vector whose squared length overflows is normalized after an exact
+// scaling by 2^-64, so it still gives its unit direction.
 template <typename T> Vec3<T> normalize(const Vec3<T>& v);
 // N if -I·Nref ≥ 0, else -N (SPEC.md "Geometry"); the 2-argument form passes Ng as Nref.
 template <typename T> Vec3<T> faceforward(const Vec3<T>& n, const Vec3<T>& i, const Vec3<T>& nref);

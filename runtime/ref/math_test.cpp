@@ -213,6 +213,23 @@ TYPED_TEST(RefMath, NormalizeOfZeroAndDenormalLengthIsZero) {
     EXPECT_EQ(distance(Vec3<T>{T(1), T(1), T(1)}, Vec3<T>{T(1), T(4), T(5)}), T(5));
 }
 
+// A finite vector whose squared length overflows T still has a direction: the largest
+// finite vectors normalize to unit length (found by tests/stability: float gave (0,0,0)).
+TYPED_TEST(RefMath, NormalizeOfHugeVectorIsUnit) {
+    using T = TypeParam;
+    using L = std::numeric_limits<T>;
+    const T big = L::max() / T(2);
+    expect_near_vec(normalize(Vec3<T>{big * T(0.6), T(0), -big * T(0.8)}),
+                    Vec3<T>{T(0.6), T(0), T(-0.8)}, kTightTol<T>);
+    expect_near_vec(normalize(Vec3<T>{L::max(), L::max(), T(1)}),
+                    Vec3<T>{T(0.70710678118654752), T(0.70710678118654752), T(0)}, kTightTol<T>);
+    EXPECT_EQ(normalize(Vec3<T>{L::max(), T(0), T(0)}), (Vec3<T>{T(1), T(0), T(0)}));
+    // Not finite: (0,0,0), never NaN.
+    const Vec3<T> zero{T(0), T(0), T(0)};
+    EXPECT_EQ(normalize(Vec3<T>{L::infinity(), T(1), T(0)}), zero);
+    EXPECT_EQ(normalize(Vec3<T>{-L::infinity(), L::infinity(), T(0)}), zero);
+}
+
 TYPED_TEST(RefMath, FaceforwardReflect) {
     using T = TypeParam;
     Vec3<T> n{T(0), T(0), T(1)};

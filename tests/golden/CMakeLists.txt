@@ -1,0 +1,94 @@
+# Golden-output tests: each shader run by `sljit run` on a 13x7 grid (neither a multiple of 8
+# nor of 16, so every lane-tail path is exercised once backends run these), its CSV compared
+# with tests/golden/ref/NAME.csv. README.md says how to bless and which shaders are pending.
+add_library(sljit_golden_csv STATIC csv_table.cpp)
+add_executable(golden_check golden_check.cpp)
+target_link_libraries(golden_check PRIVATE sljit_golden_csv)
+
+add_executable(sljit_golden_tests csv_table_test.cpp)
+target_link_libraries(sljit_golden_tests PRIVATE sljit_golden_csv GTest::gtest_main)
+gtest_discover_tests(sljit_golden_tests DISCOVERY_TIMEOUT 60)
+
+# Tolerances, as a fraction of max(|reference|, 1) (csv_table.h explains the floor of 1).
+# Float interpreter against its own stored output: the build is -ffp-contract=off and the
+# interpreter deterministic, so on this platform the bits are identical (measured: 0). Four
+# float ulps of 1 (4 · 2^-23) leave room for a libm whose sinf/expf/powf differ by an ulp or
+# two (glibc documents up to 1–2 ulps for several of them), and for nothing else.
+set(SLJIT_GOLDEN_FLOAT_TOL 4.8e-7)
+# The double interpreter against the float golden: the float run rounds at every operation
+# (2^-24 relative each), so the two differ by float rounding carried through the shader. On
+# values of order 1 with no steep step that is a few 1e-7 (measured, README.md: at most
+# 3.3e-7, spotlight); 2e-6 (about 17 float ulps of 1) is six times that, still far below the
+# size of a real mistake (a wrong constant or a swapped operand moves values by 1e-3 or more).
+# Shaders that amplify rounding say so beside their case with a larger bound.
+set(SLJIT_GOLDEN_DOUBLE_TOL 2e-6)
+
+set(SLJIT_GOLDEN_GRID 13x7)
+set(SLJIT_GOLDEN_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${SLJIT_GOLDEN_OUT})
+
+# sljit_golden(NAME SHADER [DOUBLE_TOL t] [ARGS sljit-run-arguments…]): the tests golden/NAME
+# (float interpreter; the one that SLJIT_BLESS=1 rewrites) and golden64/NAME (the double
+# interpreter against the same reference; never blesses).
+function(sljit_golden NAME SHADER)
+    cmake_parse_arguments(G "" "DOUBLE_TOL" "ARGS" ${ARGN})
+    if(NOT G_DOUBLE_TOL)
+        set(G_DOUBLE_TOL ${SLJIT_GOLDEN_DOUBLE_TOL})
+    endif()
+    set(ref ${CMAKE_CURRENT_SOURCE_DIR}/ref/${NAME}.csv)
+    set(run $<TARGET_FILE:sljit> run ${PROJECT_SOURCE_DIR}/${SHADER} --grid ${SLJIT_GOLDEN_GRID}
+            -I ${PROJECT_SOURCE_DIR}/tests/shaders/classic/include ${G_ARGS})
+    add_test(NAME golden/${NAME}
+             COMMAND golden_check --ref ${ref} --out ${SLJIT_GOLDEN_OUT}/${NAME}.csv
+                     --tol ${SLJIT_GOLDEN_FLOAT_TOL} --may-bless -- ${run} --backend interp)
+    add_test(NAME golden64/${NAME}
+             COMMAND golden_check --ref ${ref} --out ${SLJIT_GOLDEN_OUT}/${NAME}.64.csv
+                     --tol ${G_DOUBLE_TOL} -- ${run} --backend interp64)
+    # Blessing writes the reference the double test reads: run the float test first.
+    set_tests_properties(golden64/${NAME} PROPERTIES DEPENDS golden/${NAME})
+endfunction()
+
+set(STD shadeops/shaders)
+set(SEED tests/shaders/seed)
+set(CLASSIC tests/shaders/classic)
+set(SURFACE_VARS --vars Ci,Oi)
+
+# Standard shaders. Without lights (`sljit run --light` is not there yet) the lit surfaces
+# see only ambient() = 0; those runs still pin the unlit arithmetic (Oi, the ambient term).
+sljit_golden(constant ${STD}/constant.sl ARGS ${SURFACE_VARS})
+sljit_golden(defaultsurface ${STD}/defaultsurface.sl ARGS ${SURFACE_VARS})
+sljit_golden(defaultsurface_kd ${STD}/defaultsurface.sl ARGS ${SURFACE_VARS} --set Ka=0.1 --set Kd=0.3)
+sljit_golden(matte ${STD}/matte.sl ARGS ${SURFACE_VARS})
+sljit_golden(metal ${STD}/metal.sl ARGS ${SURFACE_VARS})
+sljit_golden(plastic ${STD}/plastic.sl ARGS ${SURFACE_VARS})
+sljit_golden(null ${STD}/null.sl ARGS --vars P,N)
+sljit_golden(fog ${STD}/fog.sl ARGS ${SURFACE_VARS} --set distance=1.5 --set background=0.2,0.3,0.4)
+# Lights on their own, at the grid's points as surface points: Cl, and L where illuminate sets it.
+sljit_golden(ambientlight ${STD}/ambientlight.sl ARGS --vars Cl --set intensity=0.7)
+sljit_golden(distantlight ${STD}/distantlight.sl ARGS --vars Cl)
+sljit_golden(pointlight ${STD}/pointlight.sl ARGS --vars Cl,L --set from=0.5,0.5,-1)
+sljit_golden(spotlight ${STD}/spotlight.sl ARGS --vars Cl,L --set from=0,0,-1 --set to=0,0,1)
+
+# The seed's examples.
+sljit_golden(seed_diffuse_sl ${SEED}/diffuse_sl.sl ARGS ${SURFACE_VARS})
+sljit_golden(seed_diffuse_sl_either_way ${SEED}/diffuse_sl.sl ARGS ${SURFACE_VARS} -DEITHER_WAY)
+sljit_golden(seed_foo_output ${SEED}/foo_output.sl ARGS --vars bar)
+sljit_golden(seed_foo_readonly ${SEED}/foo_readonly.sl ARGS --vars P -q)
+sljit_golden(seed_wavy ${SEED}/wavy.sl ARGS --vars P,oldP)
+
+# Classic-style shaders that run today, and the unlit example.
+sljit_golden(brushedmetal ${CLASSIC}/brushedmetal.sl ARGS ${SURFACE_VARS},peak)
+sljit_golden(matrixspline ${CLASSIC}/matrixspline.sl ARGS ${SURFACE_VARS})
+sljit_golden(matrixspline_catmullrom ${CLASSIC}/matrixspline.sl ARGS ${SURFACE_VARS} --set basis=catmull-rom)
+# starfield: ss = 20·s carries float's absolute error at 16 (half an ulp, 1e-6), and the star's
+# edge, 1 - smoothstep(0, 0.08, d), has slope up to 1.5/0.08 ≈ 19: up to 2e-5 (measured 4.4e-6).
+sljit_golden(starfield ${CLASSIC}/starfield.sl DOUBLE_TOL 3e-5 ARGS ${SURFACE_VARS})
+sljit_golden(translucent ${CLASSIC}/translucent.sl ARGS ${SURFACE_VARS})
+sljit_golden(wood ${CLASSIC}/wood.sl ARGS ${SURFACE_VARS})
+sljit_golden(pattern tests/shaders/examples/pattern.sl ARGS ${SURFACE_VARS})
+
+# Shaders of this folder that pin built-in families the shaders above do not reach.
+set(OWN tests/golden/shaders)
+sljit_golden(random_sites ${OWN}/random_sites.sl ARGS --vars first,triple,looped --seed 7)
+sljit_golden(noise_forms ${OWN}/noise_forms.sl
+             ARGS --vars n1,n2,n3,n4,c1,v2,p3,c4,pn1,pn2,pn3,pn4,cn1,cn2,cn3,cn4)

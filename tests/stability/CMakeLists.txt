@@ -1,0 +1,8 @@
+# The numerical-stability table (cases.h) and its runs through runtime/ref and the
+# interpreter. The table is a library so the JIT and SIMD-kernel tests can link the same cases.
+add_library(sljit_stability_cases STATIC cases.cpp case_shader.cpp check.cpp ref_eval.cpp)
+target_link_libraries(sljit_stability_cases PUBLIC sljit_runtime_ref)
+
+add_executable(sljit_stability_tests stability_test.cpp)
+target_link_libraries(sljit_stability_tests PRIVATE sljit_stability_cases sljit_interp GTest::gtest_main)
+gtest_discover_tests(sljit_stability_tests DISCOVERY_TIMEOUT 60)
