@@ -9,7 +9,12 @@
 #include "tools/link_options.h"
 #include "tools/run_output.h"
 
+#if SLJIT_HAVE_RUNTIME_REPORT
+#include "bench/runtime/runtime_report.h"
+#endif
+
 #include <atomic>
+#include <cstring>
 #include <optional>
 #include <cstdio>
 #include <cstdlib>
@@ -270,7 +275,25 @@ void print_json(const BenchArgs& a, const std::string& file, const TimingSummary
 
 } // namespace
 
+// `sljit --bench --runtime [options]`: the runtime kernels' error and time (bench/runtime).
+int runtime_bench(int argc, char** argv) {
+    std::vector<char*> args = {argv[0]};
+    for (int i = 2; i < argc; ++i)
+        if (std::strcmp(argv[i], "--runtime") != 0 && std::strcmp(argv[i], "--bench") != 0)
+            args.push_back(argv[i]);
+    args.push_back(nullptr);
+#if SLJIT_HAVE_RUNTIME_REPORT
+    return bench::runtime_report(int(args.size()) - 1, args.data());
+#else
+    std::fputs("sljit --bench --runtime: this build has no runtime report "
+               "(configure with -DSLJIT_BUILD_BENCH=ON)\n", stderr);
+    return 2;
+#endif
+}
+
 int cmd_bench(int argc, char** argv) {
+    for (int i = 2; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--runtime")) return runtime_bench(argc, argv);
     BenchArgs a;
     if (!parse_common(argc, argv, 2, a.common, bench_option, &a) || a.bad) return 2;
     if (a.common.files.size() != 1) {
