@@ -21,7 +21,7 @@ endif()
 file(GLOB SLJIT_JIT_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 list(FILTER SLJIT_JIT_COMMON_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(sljit_jit_common STATIC ${SLJIT_JIT_COMMON_SOURCES})
-target_link_libraries(sljit_jit_common PUBLIC sljit_interp)
+target_link_libraries(sljit_jit_common PUBLIC sljit_interp sljit_runtime_simd)
 
 # jit/x86: AVX2 and AVX-512 on asmjit's x86::Compiler.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

@@ -54,7 +54,8 @@ bool layout_frame(const ir::Function& fn, int width, FrameLayout& out, std::stri
     uint64_t scratch = kMinScratchVectors * uint64_t(width) * 4;
     ir::walk(fn, [&](const ir::Inst& i) {
         if (!ir::is_call(i.op)) return;
-        uint64_t need = value_bytes(i.type.kind, width) + uint64_t(width) * 4; // result, mask
+        // result, mask, and the alignment of a kernel's result block
+        uint64_t need = value_bytes(i.type.kind, width) + uint64_t(width) * 4 + 64;
         for (size_t k = 0; k < i.ops.size(); ++k) need += 16 * uint64_t(width) * 4;
         scratch = std::max(scratch, need);
     });

@@ -23,10 +23,46 @@ bool reads_shader(const std::string& callee) {
     return false;
 }
 
+// Families whose exact kernels have the reference's bits (runtime/ABI.md "Precision
+// tiers") and whose interpreter built-in is that reference function: the JIT calls them
+// and stays bit-identical to the interpreter. SLEEF's math (sin, exp, pow…, within 2 ULP)
+// stays on the interpreter's implementation until the tests budget that difference.
+bool bit_exact_kernel(const std::string& callee) {
+    for (const char* p : {"noise.", "pnoise.", "cellnoise.", "sqrt.f.f", "inversesqrt.f.f", "transform.p.mp",
+                          "vtransform.v.mv", "ntransform.n.mn"})
+        if (callee.rfind(p, 0) == 0) return true;
+    return false;
+}
+
 } // namespace
 
+bool Lowering::lower_kernel_call(const ir::Inst& inst) {
+    if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || inst.mask != ir::kNoValue || !inst.has_result())
+        return false;
+    if (!bit_exact_kernel(inst.name) || !rt::target_supported(kernel_target_)) return false;
+    rt::Kernel kernel = rt::find_kernel(kernel_target_, inst.name, rt::Precision::Exact);
+    if (!kernel) return false;
+    int32_t at = layout_.scratch;
+    for (ir::ValueId v : inst.ops) {
+        const ir::Kind k = regs(v).kind;
+        if (k != Kind::F32 && k != Kind::V3 && k != Kind::M44) return false;
+        at += ir::component_count(k) * layout_.lane_bytes();
+    }
+    const int32_t out = (at + 63) & ~63;
+    const int32_t end = out + ir::component_count(inst.type.kind) * layout_.lane_bytes();
+    if (uint32_t(end - layout_.scratch) > layout_.scratch_bytes) return false;
+    at = layout_.scratch;
+    for (ir::ValueId v : inst.ops) {
+        spill_value(v, regs(v).type, at);
+        at += ir::component_count(regs(v).kind) * layout_.lane_bytes();
+    }
+    ops_.call_kernel(kernel, layout_.scratch, out);
+    reload_result(inst, out);
+    return true;
+}
+
 void Lowering::lower_call(const ir::Inst& inst) {
-    if (lower_inline_builtin(inst)) return;
+    if (lower_inline_builtin(inst) || lower_kernel_call(inst)) return;
     const auto& table = interp::builtin_table<float>();
     auto it = table.find(inst.name);
     if (it == table.end()) return fail("no implementation of built-in @" + inst.name);

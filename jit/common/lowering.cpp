@@ -10,8 +10,8 @@ namespace sljit::jit {
 using ir::Kind;
 using ir::Opcode;
 
-Lowering::Lowering(ShaderProgram& program, VectorOps& ops)
-    : program_(program), fn_(program.fn), layout_(program.layout), ops_(ops) {
+Lowering::Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels)
+    : program_(program), fn_(program.fn), layout_(program.layout), ops_(ops), kernel_target_(kernels) {
     values_.resize(fn_.next_value);
     ir::walk(fn_, [&](const ir::Inst& i) {
         if (ir::is_call(i.op) && i.name.rfind("random.", 0) == 0)

@@ -5,6 +5,7 @@
 
 #include "jit/common/program.h"
 #include "jit/common/vector_ops.h"
+#include "runtime/simd/kernels.h"
 
 #include <array>
 #include <string>
@@ -16,7 +17,8 @@ namespace sljit::jit {
 class Lowering {
 public:
     // program.fn and program.layout are set; lowering adds call sites and strings.
-    Lowering(ShaderProgram& program, VectorOps& ops);
+    // kernels: the runtime/simd target whose kernels the calls may use (W lanes).
+    Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels);
 
     // Each emits one function `void f(uint8_t* frame, RunState* state)`: every parameter
     // initializer in slot order, each followed by its override; then the body.
@@ -84,6 +86,8 @@ private:
     };
     int32_t emit_synthetic(CallSite site, const std::vector<SyntheticArg>& args, ir::Kind result, Mask lanes);
     void reload_result(const ir::Inst& inst, int32_t offset);
+    // A pure call with a runtime kernel (runtime/simd/kernels.h): true when emitted.
+    bool lower_kernel_call(const ir::Inst& inst);
     // inline_builtins.cpp: true when the callee was emitted inline.
     bool lower_inline_builtin(const ir::Inst& inst);
 
@@ -91,6 +95,7 @@ private:
     const ir::Function& fn_;
     const FrameLayout& layout_;
     VectorOps& ops_;
+    rt::Target kernel_target_;
     std::vector<ValueRegs> values_;
     std::vector<LoopLabels> loops_;
     std::vector<Label> fnblock_ends_;

@@ -32,6 +32,8 @@ enum class MaskOp { And, AndNot, Or, Xor };  // AndNot is a & ~b
 
 // A C++ helper the generated code calls: (block frame, run state, call-site index).
 using HelperFn = void (*)(uint8_t* frame, void* state, uint32_t site);
+// A runtime kernel (runtime/ABI.md): W-lane argument and result blocks.
+using KernelFn = void (*)(const float* in, float* out);
 
 // Memory operands are byte offsets from the block frame's base (frame_layout.h): a vector
 // occupies W * 4 bytes there, a mask W * 4 bytes (0 or ~0 per lane), a pointer 8 bytes.
@@ -97,6 +99,8 @@ public:
     // Calls fn(frame, state, site); every vector register is clobbered (the allocator
     // spills what lives across it).
     virtual void call_helper(HelperFn fn, uint32_t site) = 0;
+    // Calls fn(frame + in, frame + out), both 64-byte aligned.
+    virtual void call_kernel(KernelFn fn, int32_t in, int32_t out) = 0;
 };
 
 } // namespace sljit::jit

@@ -96,7 +96,7 @@ std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::v
     code.setErrorHandler(&collector);
     asmjit::x86::Compiler cc(&code);
     X86Ops ops(cc, t == Target::Avx512);
-    jit::Lowering lowering(program, ops);
+    jit::Lowering lowering(program, ops, t == Target::Avx512 ? rt::Target::Avx512 : rt::Target::Avx2);
     lowering.lower_init();
     lowering.lower_body();
     if (!lowering.errors().empty()) {

@@ -171,4 +171,14 @@ void X86Ops::call_helper(jit::HelperFn fn, uint32_t site) {
     call->setArg(2, imm(site));
 }
 
+void X86Ops::call_kernel(jit::KernelFn fn, int32_t in, int32_t out) {
+    Gp a = cc_.newIntPtr(), b = cc_.newIntPtr();
+    cc_.lea(a, ptr(frame_, in));
+    cc_.lea(b, ptr(frame_, out));
+    InvokeNode* call;
+    cc_.invoke(&call, imm(reinterpret_cast<void*>(fn)), FuncSignatureT<void, const float*, float*>(CallConvId::kHost));
+    call->setArg(0, a);
+    call->setArg(1, b);
+}
+
 } // namespace sljit::x86

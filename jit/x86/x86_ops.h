@@ -67,6 +67,7 @@ public:
     void counter_step(jit::Counter c, int32_t limit_offset, jit::Label exceeded) override;
 
     void call_helper(jit::HelperFn fn, uint32_t site) override;
+    void call_kernel(jit::KernelFn fn, int32_t in, int32_t out) override;
 
 private:
     using Vec = asmjit::x86::Vec;
