@@ -44,6 +44,7 @@ add_subdirectory(frontend)
 add_subdirectory(shadeops)
 add_subdirectory(runtime)
 add_subdirectory(jit)
+add_subdirectory(ri) # skips itself without OpenImageIO
 add_subdirectory(tools)
 
 if(SLJIT_BUILD_TESTS)

@@ -8,6 +8,13 @@ if(TARGET sljit_x86)
     target_link_libraries(sljit_cli PUBLIC sljit_x86)
     target_compile_definitions(sljit_cli PRIVATE SLJIT_HAVE_X86_JIT=1)
 endif()
+# Texture lookups and -o images through OpenImageIO, when ri/ could build sljit_texture.
+if(TARGET sljit_texture)
+    target_sources(sljit_cli PRIVATE image_output.cpp texture_setup.cpp)
+    target_link_libraries(sljit_cli PUBLIC sljit_texture)
+else()
+    target_sources(sljit_cli PRIVATE oiio_absent.cpp)
+endif()
 # `sljit --bench --runtime`: the runtime report of bench/runtime (configured after tools/).
 if(SLJIT_BUILD_BENCH AND NOT SLJIT_CORE_ONLY)
     target_link_libraries(sljit_cli PUBLIC sljit_runtime_report_lib)

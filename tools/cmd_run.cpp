@@ -4,7 +4,9 @@
 #include "tools/cli_options.h"
 #include "tools/grid.h"
 #include "tools/group_options.h"
+#include "tools/image_output.h"
 #include "tools/run_output.h"
+#include "tools/texture_setup.h"
 
 #include "jit/interp/interpreter.h"
 
@@ -23,6 +25,7 @@ struct RunArgs {
     std::string backend = "interp";
     std::string shader;
     std::string csv_path;
+    std::string image_path; // -o
     std::vector<std::string> vars = {"Ci"};
     std::vector<std::pair<std::string, std::string>> sets;
     std::vector<ShaderSpec> lights;
@@ -78,6 +81,8 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
         a.shader = value();
     } else if (arg == "--csv") {
         a.csv_path = value();
+    } else if (arg == "-o") {
+        a.image_path = value();
     } else if (arg == "--vars") {
         a.vars = split(value(), ',');
     } else if (arg == "--seed") {
@@ -113,7 +118,7 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
 const char* kUsage =
     "usage: sljit run FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
     "                 [--backend interp|interp64] [--set name=value]... [--vars Ci,Oi,...]\n"
-    "                 [--csv out.csv] [--seed N] [--light L.sl[:name=value,...]]...\n"
+    "                 [--csv out.csv] [-o out.exr] [--seed N] [--light L.sl[:name=value,...]]...\n"
     "                 [--displacement D.sl[:...]] [--atmosphere A.sl[:...]]\n";
 
 // Runs the shader alone, or the group when there is one (the shader is then its surface).
@@ -123,8 +128,18 @@ int shade(const ir::Function& fn, const Group* group, const RunArgs& a, const in
     std::vector<std::string> errors =
         group ? interp::run_group(*group, batch, opts) : interp::run(fn, batch, opts);
     for (const std::string& e : errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
+    if (opts.warnings)
+        for (const std::string& w : *opts.warnings)
+            std::fprintf(stderr, "sljit run: warning: %s\n", w.c_str());
     if (!errors.empty()) return 1;
     std::string table, error;
+    if (!a.image_path.empty()) {
+        if (!write_image(batch, a.grid, a.vars, a.image_path, error)) {
+            std::fprintf(stderr, "sljit run: %s\n", error.c_str());
+            return 1;
+        }
+        if (a.csv_path.empty()) return 0; // the image instead of CSV on stdout
+    }
     if (!format_csv(batch, a.grid, a.vars, table, error)) {
         std::fprintf(stderr, "sljit run: %s\n", error.c_str());
         return 1;
@@ -168,6 +183,10 @@ int cmd_run(int argc, char** argv) {
     }
     interp::RunOptions opts;
     opts.seed = a.seed;
+    std::unique_ptr<TextureService> textures = make_texture_service();
+    opts.textures = textures.get();
+    std::vector<std::string> warnings;
+    opts.warnings = &warnings;
     std::string error;
     for (const auto& [name, text] : a.sets) {
         interp::ParamValue value;

@@ -21,13 +21,10 @@ const std::set<std::string> kNotYet = {
     "Dv.n.n", "Deriv.f.ff", "Deriv.c.cf", "Deriv.p.pf", "Deriv.v.vf", "Deriv.n.nf", "area.f.p",
     "calculatenormal.n.p", "filterstep.f.ff_p",
     // camera and renderer state
-    "depth.f.p", "attribute.f.sa", "option.f.sa", "rendererinfo.f.sa", "textureinfo.f.ssa",
+    "depth.f.p", "attribute.f.sa", "option.f.sa", "rendererinfo.f.sa",
     // the volume shaders of PRMan's interior/exterior, which a group does not have
     "incident.f.sa", "opposite.f.sa",
-    // textures and ray tracing
-    "texture.f.s_p", "texture.f.sff_p", "texture.f.sffffffff_p", "texture.c.s_p",
-    "texture.c.sff_p", "texture.c.sffffffff_p", "environment.f.sv_p", "environment.f.svvvv_p",
-    "environment.c.sv_p", "environment.c.svvvv_p", "shadow.f.sp_p", "shadow.f.spppp_p",
+    // ray tracing
     "trace.c.pv", "occlusion.f.pnf_p", "indirectdiffuse.c.pnf_p",
 };
 

@@ -5,6 +5,7 @@
 #include "frontend/ir/ir.h"
 #include "jit/group.h"
 #include "sljit/batch.h"
+#include "sljit/texture.h"
 
 #include <array>
 #include <cstdint>
@@ -33,6 +34,8 @@ struct RunOptions {
     std::string* print_output = nullptr; // printf's text goes here; null: stdout
     std::vector<std::string>* warnings = nullptr; // run-time warnings (unknown spline basis…)
     uint64_t max_loop_iterations = 1u << 24; // per loop execution; beyond it run() fails
+    // texture/environment/shadow/textureinfo; null: each name warns once and gives the fill.
+    const TextureService* textures = nullptr;
 };
 
 // Runs `fn` (after the pass pipeline: fn.masked) on every point of the batch.
