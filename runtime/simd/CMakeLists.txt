@@ -36,7 +36,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     sljit_simd_target(avx2 ${SLJIT_AVX2_FLAGS})
     sljit_simd_target(avx512 ${SLJIT_AVX2_FLAGS} -mavx512f -mavx512vl -mavx512dq -mavx512bw)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
-    sljit_simd_target(neon) # Advanced SIMD is baseline on AArch64
+    # Advanced SIMD is baseline on AArch64; Highway's NEON target also assumes the crypto
+    # extension (its ops are declared with target "+crypto"), which the kernels never use.
+    sljit_simd_target(neon -march=armv8-a+crypto)
 endif()
 
 add_library(sljit_runtime_simd STATIC

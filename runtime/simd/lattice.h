@@ -35,12 +35,14 @@ inline VU wrap32_of_integral(VF f) {
     const DI di;
     const DU du;
     VU small = hn::BitCast(du, hn::ConvertTo(di, f));
+    const MF in_range = hn::Abs(f) < splat(0x1p31f);
+    if (hn::AllTrue(DF(), in_range)) return small; // the usual case: skip the wide path
     VF r = f - hn::Floor(f * splat(0x1p-32f)) * splat(0x1p32f);
     MF high_bit = r >= splat(0x1p31f);
     VF low31 = hn::IfThenElse(high_bit, r - splat(0x1p31f), r);
     VU wide = hn::BitCast(du, hn::ConvertTo(di, low31));
     wide = hn::Or(wide, hn::IfThenElseZero(to_u32_mask(high_bit), splat_u32(0x80000000u)));
-    return hn::IfThenElse(to_u32_mask(hn::Abs(f) < splat(0x1p31f)), small, wide);
+    return hn::IfThenElse(to_u32_mask(in_range), small, wide);
 }
 
 // ref::lattice_coord then wrap32: a non-finite x counts as 0; frac = x - floor(x).

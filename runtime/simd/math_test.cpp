@@ -36,11 +36,12 @@ std::vector<MathForm> math_forms() {
 // true value themselves: SLEEF's 1.0-ULP functions then differ by at most 2 (3 for the
 // compositions log(x, base) and tan near its poles), the 3.5-ULP ones by 5 (7). sqrt and
 // the exact inversesqrt are correctly rounded, hence identical; the fast inversesqrt (one
-// Newton step on the estimate) is within 4 ULP (AVX-512's rsqrt14 start is better).
+// Newton step on the hardware estimate) is within 8 ULP: 4 on x86 (rsqrtps' 12 bits), 7 on
+// NEON (Highway refines frsqrte's 8 bits once before our step).
 uint32_t bound(std::string_view callee, Precision p) {
     const bool fast = p == Precision::Fast;
     if (callee == "sqrt.f.f") return 0;
-    if (callee == "inversesqrt.f.f") return fast ? 4 : 0;
+    if (callee == "inversesqrt.f.f") return fast ? 8 : 0;
     if (callee == "log.f.ff" || callee == "tan.f.f") return fast ? 7 : 3;
     if (callee == "exp.f.f" || callee == "pow.f.ff") return 2; // 1.0-ULP SLEEF in both tiers
     return fast ? 5 : 2;
