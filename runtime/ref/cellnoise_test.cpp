@@ -1,5 +1,6 @@
 // cellnoise, random() and the shared hash: uniformity, constancy on cells, negative cells,
 // distinct neighbours, extreme input, and the published constants the hash is built from.
+#include <functional>
 #include <set>
 #include <vector>
 
@@ -47,6 +48,46 @@ TYPED_TEST(RefCellnoise, ConstantOnEachCellAndIn01) {
             EXPECT_EQ(cellnoise(Vec3<T>{x, y, z}, w), c4);
             EXPECT_EQ(cellnoise_vec3(Vec3<T>{x, y, z}), v3);
         }
+    }
+}
+
+// Every form, the triple ones component by component: constant on each unit cell, a 24-bit
+// value in [0, 1), and mean 0.5. 20000 cells give each mean a standard error of
+// (1/√12)/√20000 = 0.002; the bound 0.01 is five of those.
+TYPED_TEST(RefCellnoise, EveryFormConstantOnCellsIn01WithMeanHalf) {
+    using T = TypeParam;
+    using F = std::function<Vec3<T>(T, T, T, T)>;
+    auto same3 = [](T v) { return Vec3<T>{v, v, v}; };
+    const std::pair<const char*, F> forms[] = {
+        {"float 1-D", [&](T x, T, T, T) { return same3(cellnoise(x)); }},
+        {"float 2-D", [&](T x, T y, T, T) { return same3(cellnoise(x, y)); }},
+        {"float 3-D", [&](T x, T y, T z, T) { return same3(cellnoise(Vec3<T>{x, y, z})); }},
+        {"float 4-D", [&](T x, T y, T z, T w) { return same3(cellnoise(Vec3<T>{x, y, z}, w)); }},
+        {"triple 1-D", [](T x, T, T, T) { return cellnoise_vec3(x); }},
+        {"triple 2-D", [](T x, T y, T, T) { return cellnoise_vec3(x, y); }},
+        {"triple 3-D", [](T x, T y, T z, T) { return cellnoise_vec3(Vec3<T>{x, y, z}); }},
+        {"triple 4-D", [](T x, T y, T z, T w) { return cellnoise_vec3(Vec3<T>{x, y, z}, w); }},
+    };
+    auto rng = make_rng();
+    std::uniform_int_distribution<int> cell(-1000000, 1000000);
+    std::uniform_real_distribution<double> inside(0.0, 1.0);
+    // An offset in [0, 1) that stays in the cell after rounding to T (at 10^6, float keeps
+    // only 1/16 steps).
+    auto in = [&](int base) {
+        T x = T(base) + T(inside(rng));
+        return x < T(base + 1) ? x : T(base);
+    };
+    const int n = 20000;
+    for (const auto& [name, f] : forms) {
+        double sum[3] = {};
+        for (int i = 0; i < n; ++i) {
+            int a = cell(rng), b = cell(rng), c = cell(rng), d = cell(rng);
+            Vec3<T> corner = f(T(a), T(b), T(c), T(d));
+            for (T v : {corner.x, corner.y, corner.z}) ASSERT_TRUE(is_24_bit_unit(v)) << name;
+            ASSERT_EQ(f(in(a), in(b), in(c), in(d)), corner) << name << " at cell " << a;
+            sum[0] += corner.x, sum[1] += corner.y, sum[2] += corner.z;
+        }
+        for (double s : sum) EXPECT_NEAR(s / n, 0.5, 0.01) << name;
     }
 }
 

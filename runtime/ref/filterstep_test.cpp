@@ -96,6 +96,58 @@ TYPED_TEST(RefFilterstep, IntervalFormIsCentreAndWidth) {
     }
 }
 
+// 1/2 with the centre on the edge for every filter and every width from 1e-6 to 1e6
+// (symmetric kernels), and exactly 0 and 1 just outside the support c ± W/2.
+TYPED_TEST(RefFilterstep, HalfAtTheEdgeAndExactOutsideForEveryWidth) {
+    using T = TypeParam;
+    for (StepFilter f : kAllFilters)
+        for (T w : {T(1e-6), T(1e-3), T(0.5), T(1), T(37), T(1e6)}) {
+            EXPECT_EQ(filterstep_centered(T(0), T(0), w, f), T(0.5)) << int(f) << " W " << w;
+            EXPECT_EQ(filterstep_centered(T(0), -T(0.5) * w * T(1.001), w, f), T(0)) << w;
+            EXPECT_EQ(filterstep_centered(T(0), T(0.5) * w * T(1.001), w, f), T(1)) << w;
+        }
+}
+
+// Monotonic in the edge too (moving the edge up can only uncover less of the filter), and
+// invariant under moving edge and centre together or scaling edge, centre and width by 2
+// (exact operations on these dyadic inputs, so only the closed form's own rounding is left).
+TYPED_TEST(RefFilterstep, MonotonicInEdgeTranslationAndScaleInvariant) {
+    using T = TypeParam;
+    for (StepFilter f : kAllFilters) {
+        T prev = T(1);
+        for (int i = 0; i <= 800; ++i) {
+            T edge = T(-2) + T(i) * T(1.0 / 200);
+            T v = filterstep_centered(edge, T(0.25), T(1.25), f);
+            EXPECT_LE(v, prev) << int(f) << " edge " << edge;
+            prev = v;
+        }
+        for (int i = 0; i <= 64; ++i) {
+            T c = T(-1) + T(i) / T(32);
+            T base = filterstep_centered(T(0.125), c, T(0.75), f);
+            EXPECT_NEAR(filterstep_centered(T(8.125), c + T(8), T(0.75), f), base,
+                        T(64) * test::kTightTol<T>)
+                << int(f) << " c " << c;
+            EXPECT_EQ(filterstep_centered(T(0.25), T(2) * c, T(1.5), f), base) << int(f);
+        }
+    }
+}
+
+// As the width shrinks the filtered step converges to the step: at a fixed distance d from
+// the edge, every width below 2d gives exactly step's value, and wider filters blend.
+TYPED_TEST(RefFilterstep, ConvergesToStepAsWidthShrinks) {
+    using T = TypeParam;
+    for (StepFilter f : kAllFilters)
+        for (T d : {T(0.01), T(-0.01), T(0.3)}) {
+            const T step_value = d < T(0) ? T(0) : T(1);
+            for (T w = T(1.9) * std::fabs(d); w > T(1e-7); w *= T(0.5))
+                EXPECT_EQ(filterstep_centered(T(1), T(1) + d, w, f), step_value)
+                    << int(f) << " d " << d << " W " << w;
+            T wide = filterstep_centered(T(1), T(1) + d, T(8) * std::fabs(d), f);
+            EXPECT_GT(wide, T(0)) << int(f);
+            EXPECT_LT(wide, T(1)) << int(f);
+        }
+}
+
 // SPEC.md's box formula, clamp((c + W/2 - edge)/W, 0, 1), evaluated as written (in double, so
 // its own rounding stays below the tolerance).
 TYPED_TEST(RefFilterstep, BoxMatchesSpecFormula) {

@@ -199,3 +199,61 @@ TYPED_TEST(RefSpline, InvalidCountsAreSafe) {
 
 } // namespace
 } // namespace sljit::ref
+
+namespace sljit::ref {
+namespace {
+
+// The slope of the spline with respect to its value, from one side of `at`, by the
+// second-order one-sided difference (3f(b) − 4f(b ∓ h) + f(b ∓ 2h)) / 2h: its error is
+// O(h²·f''') plus float rounding eps·|f|/h, both below 1e-2 here with h = 1e-3.
+template <typename T> T one_sided_slope(SplineBasis b, const std::vector<T>& k, T at, int side) {
+    const T g = T(1e-3) * T(side); // side +1: the points below `at`; -1: above
+    return (T(3) * eval(b, at, k) - T(4) * eval(b, at - g, k) + eval(b, at - T(2) * g, k)) /
+           (T(2) * g);
+}
+
+// C1 across segment boundaries for the bases that have it: Catmull-Rom and B-spline by
+// construction, Hermite because neighbouring segments share a point and its tangent. The
+// slopes are of order nsegs · (knot step) ≈ 100, so a tolerance of 0.05 + 1e-3 of the slope
+// is far below a real kink; linear (C0 only) is checked to have kinks, so the test can fail.
+TYPED_TEST(RefSpline, SmoothBasesAreC1AcrossSegmentBoundaries) {
+    using T = TypeParam;
+    const std::vector<T> k = knots<T>(12);
+    for (SplineBasis b : {SplineBasis::kCatmullRom, SplineBasis::kBspline, SplineBasis::kHermite,
+                          SplineBasis::kLinear}) {
+        const std::size_t nsegs = (k.size() - 4) / std::size_t(spline_step(b)) + 1;
+        T worst_jump = 0;
+        for (std::size_t s = 1; s < nsegs; ++s) {
+            const T at = T(s) / T(nsegs);
+            const T left = one_sided_slope(b, k, at, +1), right = one_sided_slope(b, k, at, -1);
+            const T jump = std::fabs(left - right);
+            worst_jump = std::max(worst_jump, jump);
+            if (b != SplineBasis::kLinear) {
+                EXPECT_LE(jump, T(0.05) + T(1e-3) * (std::fabs(left) + std::fabs(right)))
+                    << int(b) << " segment " << s << ": " << left << " vs " << right;
+            }
+        }
+        if (b == SplineBasis::kLinear) {
+            EXPECT_GT(worst_jump, T(1)) << "linear has no kinks?";
+        }
+    }
+}
+
+// The uniform cubic B-spline is C2: second differences agree on both sides of every
+// boundary (double only: float rounding over h² = 1e-6 is too coarse to see it).
+TEST(RefSplineSmoothness, BsplineIsC2) {
+    const std::vector<double> k = knots<double>(10);
+    const std::size_t nsegs = k.size() - 3;
+    const double h = 1e-3;
+    for (std::size_t s = 1; s < nsegs; ++s) {
+        const double at = double(s) / double(nsegs);
+        auto f = [&](double v) { return eval(SplineBasis::kBspline, v, k); };
+        double left = (f(at) - 2 * f(at - h) + f(at - 2 * h)) / (h * h);
+        double right = (f(at + 2 * h) - 2 * f(at + h) + f(at)) / (h * h);
+        // The one-sided second differences are O(h·f''') off, f''' ≤ nsegs³·|k| ≈ 2000.
+        EXPECT_NEAR(left, right, 0.02 * (std::fabs(left) + std::fabs(right)) + 10) << s;
+    }
+}
+
+} // namespace
+} // namespace sljit::ref

@@ -206,3 +206,80 @@ TYPED_TEST(RefTransform, BuildersFollowRenderManConventions) {
 
 } // namespace
 } // namespace sljit::ref
+
+namespace sljit::ref {
+namespace {
+
+// An object-to-world and a world-to-camera matrix, as a scene has them: rotations,
+// non-uniform scales and translations, affine (no perspective column).
+template <typename T> Mat4<T> random_affine(std::mt19937& rng) {
+    Mat4<T> m = random_matrix<T>(rng);
+    m.m[0][3] = m.m[1][3] = m.m[2][3] = T(0);
+    m.m[3][3] = T(1);
+    return m;
+}
+
+// object → world → camera and back: points, vectors and normals return to where they started
+// (the conditioning of these matrices is below ~30, hence kLooseTol), and the two-step
+// transform equals the one by the product matrix, the order mmul documents.
+TYPED_TEST(RefTransform, ObjectWorldCameraRoundTrips) {
+    using T = TypeParam;
+    auto rng = make_rng();
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int i = 0; i < 100; ++i) {
+        const Mat4<T> object_to_world = random_affine<T>(rng);
+        const Mat4<T> world_to_camera = random_matrix<T>(rng); // with a perspective column
+        const Mat4<T> object_to_camera = multiply(object_to_world, world_to_camera);
+        const Mat4<T> camera_to_world = inverse(world_to_camera);
+        const Mat4<T> world_to_object = inverse(object_to_world);
+        const Vec3<T> p{T(u(rng)), T(u(rng)), T(u(rng))};
+        const Vec3<T> world = transform_point(object_to_world, p);
+        const Vec3<T> camera = transform_point(world_to_camera, world);
+        expect_near_vec(transform_point(object_to_camera, p), camera, T(8) * kLooseTol<T>);
+        expect_near_vec(transform_point(camera_to_world, camera), world, T(8) * kLooseTol<T>);
+        expect_near_vec(transform_point(world_to_object, world), p, T(8) * kLooseTol<T>);
+        expect_near_vec(transform_point(inverse(object_to_camera), camera), p,
+                        T(16) * kLooseTol<T>);
+        // Vectors and normals through the affine object ↔ world pair. The cofactor matrix of
+        // the inverse is the inverse of the cofactor matrix, so normals come back exactly
+        // (up to rounding), not just in direction.
+        const Vec3<T> v{T(u(rng)), T(u(rng)), T(u(rng))};
+        expect_near_vec(transform_vector(world_to_object, transform_vector(object_to_world, v)),
+                        v, T(8) * kLooseTol<T>);
+        expect_near_vec(transform_normal(world_to_object, transform_normal(object_to_world, v)),
+                        v, T(8) * kLooseTol<T>);
+    }
+}
+
+// Normals carried object → world → camera through two non-uniform scales stay perpendicular
+// to the surface's tangents carried the same way (vtransform), as a shader's N and dPdu do.
+TYPED_TEST(RefTransform, NormalsStayPerpendicularThroughTwoSpaces) {
+    using T = TypeParam;
+    auto rng = make_rng();
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Mat4<T> object_to_world =
+        multiply(scale_matrix(Vec3<T>{T(3), T(0.25), T(1)}),
+                 rotation_matrix(T(0.9), Vec3<T>{T(1), T(-1), T(2)}));
+    const Mat4<T> world_to_camera =
+        multiply(rotation_matrix(T(-0.4), Vec3<T>{T(0), T(1), T(0.5)}),
+                 scale_matrix(Vec3<T>{T(0.5), T(4), T(2)}));
+    for (int i = 0; i < 200; ++i) {
+        Vec3<T> a{T(u(rng)), T(u(rng)), T(u(rng))}, b{T(u(rng)), T(u(rng)), T(u(rng))};
+        Vec3<T> n = transform_normal(world_to_camera, transform_normal(object_to_world, cross(a, b)));
+        Vec3<T> ta = transform_vector(world_to_camera, transform_vector(object_to_world, a));
+        Vec3<T> tb = transform_vector(world_to_camera, transform_vector(object_to_world, b));
+        // Relative to the lengths involved: the scales reach 12, so products reach ~1e3.
+        const T scale = length(n) * (length(ta) + length(tb)) + T(1);
+        EXPECT_NEAR(dot(n, ta) / scale, T(0), T(64) * kTightTol<T>);
+        EXPECT_NEAR(dot(n, tb) / scale, T(0), T(64) * kTightTol<T>);
+        // vtransform of the normal, the classic mistake, is not perpendicular in general.
+        if (i == 0) {
+            Vec3<T> wrong = transform_vector(world_to_camera,
+                                             transform_vector(object_to_world, cross(a, b)));
+            EXPECT_GT(std::fabs(dot(normalize(wrong), normalize(ta))), T(1e-3));
+        }
+    }
+}
+
+} // namespace
+} // namespace sljit::ref
