@@ -7,6 +7,7 @@
 
 namespace sljit::passes {
 
+bool run_derivatives(ir::Function& fn); // derivatives*.cpp: Du, Dv, area, … as plain IR
 bool run_fold(ir::Function& fn);       // fold.cpp: constant folding, constant branches
 bool run_cse(ir::Function& fn);        // cse.cpp: common subexpressions, by region scope
 bool run_dce(ir::Function& fn);        // dce.cpp: unused values, dead stores, empty regions

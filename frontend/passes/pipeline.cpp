@@ -12,7 +12,8 @@ namespace sljit::passes {
 
 namespace {
 
-constexpr const char* kPassNames[] = {"fold", "cse", "dce", "uniformity", "hoist", "mask", "dce"};
+constexpr const char* kPassNames[] = {"derivatives", "fold",  "cse",  "dce",
+                                      "uniformity",  "hoist", "mask", "dce"};
 
 class Runner {
 public:
@@ -66,6 +67,7 @@ private:
 PipelineResult run_pipeline(ir::Function& fn, const PipelineOptions& options) {
     Runner r(fn, options);
     r.input();
+    r.run("derivatives", run_derivatives); // first: fold, cse and dce clean up after it
     r.run("fold", run_fold);
     r.run("cse", run_cse);
     r.run("dce", run_dce);

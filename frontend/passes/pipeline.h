@@ -36,7 +36,7 @@ struct PipelineResult {
     std::vector<std::string> errors;
 };
 
-// Runs fold, cse, dce, uniformity, hoist, mask, dce on the function.
+// Runs derivatives, fold, cse, dce, uniformity, hoist, mask, dce on the function.
 PipelineResult run_pipeline(ir::Function& fn, const PipelineOptions& options = {});
 PipelineResult run_pipeline(ir::Module& m, const PipelineOptions& options = {});
 

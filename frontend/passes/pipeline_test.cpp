@@ -8,7 +8,8 @@ namespace {
 TEST(PassPipeline, NamesEveryPassInOrder) {
     std::vector<std::string> names;
     for (const char* n : pipeline_pass_names()) names.push_back(n);
-    EXPECT_EQ(names, (std::vector<std::string>{"fold", "cse", "dce", "uniformity", "hoist", "mask", "dce"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"derivatives", "fold", "cse", "dce", "uniformity",
+                                               "hoist", "mask", "dce"}));
 }
 
 TEST(PassPipeline, WholeRunOnATypicalLowering) {
@@ -136,7 +137,7 @@ surface @t {
     dumped.clear();
     ir::Function again = testing::parse_ok("surface @e {\n}\n");
     run_pipeline(again, o);
-    EXPECT_EQ(dumped.size(), 7u);
+    EXPECT_EQ(dumped.size(), 8u);
 }
 
 TEST(PassPipeline, DumpOptionErrors) {
