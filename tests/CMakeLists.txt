@@ -39,6 +39,37 @@ set_tests_properties(cli/run_unknown_parameter PROPERTIES PASS_REGULAR_EXPRESSIO
     "shader \"matte\" has no parameter \"Kx\" \\(it has: Ka, Kd\\)")
 add_test(NAME cli/run_bad_grid COMMAND sljit run ${SHADERS}/matte.sl --grid 0x4)
 set_tests_properties(cli/run_bad_grid PROPERTIES WILL_FAIL TRUE)
+
+# Shader groups in `sljit run`: a surface with --light, --displacement, --atmosphere.
+set(LIGHTS ${PROJECT_SOURCE_DIR}/tests/shaders/lights)
+add_test(NAME cli/run_light_pointlight COMMAND sljit run ${SHADERS}/plastic.sl --grid 3x1
+         --light ${SHADERS}/pointlight.sl:intensity=2 --vars Ci)
+set_tests_properties(cli/run_light_pointlight PROPERTIES PASS_REGULAR_EXPRESSION "\n1,0,2,2,2\n")
+add_test(NAME cli/run_light_settings COMMAND sljit run ${SHADERS}/matte.sl --grid 3x1
+         --light ${SHADERS}/pointlight.sl:intensity=2,lightcolor=1,0.5,0
+         --light ${SHADERS}/ambientlight.sl:intensity=0.25)
+set_tests_properties(cli/run_light_settings PROPERTIES PASS_REGULAR_EXPRESSION "\n1,0,2.25,1.25,0.25\n")
+add_test(NAME cli/run_group_messages COMMAND sljit run ${LIGHTS}/messagesurface.sl --grid 2x1
+         --light ${LIGHTS}/surfacereader.sl --displacement ${PROJECT_SOURCE_DIR}/tests/shaders/seed/wavy.sl:height=0.5
+         --atmosphere ${LIGHTS}/messagefog.sl --vars Ci,Oi)
+set_tests_properties(cli/run_group_messages PROPERTIES PASS_REGULAR_EXPRESSION
+    "\n0,0,0.850000024,1,3.70710683,1,0,0\n1,0,0.850000024,1,4.58113861,1,0,0\n")
+add_test(NAME cli/run_light_missing_file COMMAND sljit run ${SHADERS}/matte.sl --light /nonexistent/none.sl)
+set_tests_properties(cli/run_light_missing_file PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli/run_light_unknown_parameter COMMAND sljit run ${SHADERS}/matte.sl
+         --light ${SHADERS}/pointlight.sl:intensty=2)
+set_tests_properties(cli/run_light_unknown_parameter PROPERTIES PASS_REGULAR_EXPRESSION
+    "pointlight.sl: shader \"pointlight\" has no parameter \"intensty\" \\(it has: intensity, lightcolor, from\\)")
+add_test(NAME cli/run_light_bad_value COMMAND sljit run ${SHADERS}/matte.sl --light ${SHADERS}/pointlight.sl:intensity=abc)
+set_tests_properties(cli/run_light_bad_value PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli/run_light_not_a_light COMMAND sljit run ${SHADERS}/matte.sl --light ${SHADERS}/matte.sl)
+set_tests_properties(cli/run_light_not_a_light PROPERTIES PASS_REGULAR_EXPRESSION
+    "the file defines no light shader \\(it defines surface matte\\)")
+add_test(NAME cli/run_light_not_a_light_status COMMAND sljit run ${SHADERS}/matte.sl --light ${SHADERS}/matte.sl)
+set_tests_properties(cli/run_light_not_a_light_status PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli/run_group_needs_surface COMMAND sljit run ${SHADERS}/pointlight.sl --light ${SHADERS}/pointlight.sl)
+set_tests_properties(cli/run_group_needs_surface PROPERTIES WILL_FAIL TRUE)
+
 add_test(NAME cli/ir_after_link COMMAND sljit ir --after link --set Kd=0.25 --vars Ci ${SHADERS}/matte.sl)
 set_tests_properties(cli/ir_after_link PROPERTIES PASS_REGULAR_EXPRESSION
     "# link @matte: folded Ka, Kd; dropped Oi;")
