@@ -1,11 +1,11 @@
-// What every report case shares: sampling with extremes, construction, kernel lookup.
+// What every report case shares: sampling (with or without extremes), construction, lookup.
 #include "bench/runtime/cases.h"
 
 #include <limits>
 
 namespace sljit::bench {
 
-float sample_value(std::mt19937& rng, float lo, float hi) {
+float Sampler::value(float lo, float hi) {
     static const float kExtremes[] = {1e7f,
                                       -1e7f,
                                       1e20f,
@@ -18,7 +18,7 @@ float sample_value(std::mt19937& rng, float lo, float hi) {
                                       0.0f,
                                       -0.0f,
                                       -3e9f};
-    if (std::uniform_int_distribution<int>(0, 15)(rng) == 0)
+    if (extremes && std::uniform_int_distribution<int>(0, 15)(rng) == 0)
         return kExtremes[std::uniform_int_distribution<size_t>(0, std::size(kExtremes) - 1)(rng)];
     return std::uniform_real_distribution<float>(lo, hi)(rng);
 }

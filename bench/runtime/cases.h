@@ -11,8 +11,16 @@
 
 namespace sljit::bench {
 
-// One point's argument components (uint32 bits for random) and results.
-using SampleFn = void (*)(std::mt19937& rng, float* in);
+// Draws argument values: uniform on a case's domain, and with `extremes` set one value in 16
+// replaced by an extreme one (±1e7, ±1e20, ±Inf, NaN, denormals, ±0, -3e9).
+struct Sampler {
+    std::mt19937 rng;
+    bool extremes = false;
+    float value(float lo, float hi);
+};
+
+// Fills one point's argument components (uint32 bits for random).
+using SampleFn = void (*)(Sampler& s, float* in);
 using FloatRefFn = void (*)(const float* in, float* out);
 using DoubleRefFn = void (*)(const float* in, double* out);
 
@@ -47,9 +55,5 @@ ReportCase make_case(std::string name, std::string callee, std::string domain, i
                      SampleFn sample, FloatRefFn float_ref, DoubleRefFn double_ref,
                      bool integer_result = false);
 
-// Shared sampling: uniform on [lo, hi], and one draw in 16 replaced by an extreme value
-// (±1e7, ±1e20, ±Inf, NaN, denormals, ±0, huge negatives).
-float sample_value(std::mt19937& rng, float lo, float hi);
-inline constexpr const char* kExtremesNote = "1/16 of values extreme (±1e7, ±1e20, ±Inf, NaN, denormal, 0)";
 
 } // namespace sljit::bench

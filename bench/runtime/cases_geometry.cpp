@@ -19,9 +19,9 @@ template <typename T, typename R> void put(const ref::Vec3<T>& v, R* r) {
 }
 
 // --- spline: the value in [-0.1, 1.1], knots in [-10, 10] -----------------------------------
-template <int N> void spline_args(std::mt19937& rng, float* in) {
-    in[0] = sample_value(rng, -0.1f, 1.1f);
-    for (int i = 1; i < N; ++i) in[i] = std::uniform_real_distribution<float>(-10, 10)(rng);
+template <int N> void spline_args(Sampler& s, float* in) {
+    in[0] = s.value(-0.1f, 1.1f);
+    for (int i = 1; i < N; ++i) in[i] = std::uniform_real_distribution<float>(-10, 10)(s.rng);
 }
 
 template <typename T, int B, int Knots, int Comps> void spline_ref(const float* a, T* r) {
@@ -40,7 +40,7 @@ template <typename T, int B, int Knots, int Comps> void spline_ref(const float* 
 template <int B, int Knots, int Comps> ReportCase spline_case(const char* name) {
     constexpr int in = 1 + Knots * Comps;
     ReportCase c = make_case(name, std::to_string(Knots) + " knots",
-                             "value in [-0.1, 1.1] (1/16 extreme), knots in [-10, 10]", in, Comps,
+                             "value in [-0.1, 1.1], knots in [-10, 10]", in, Comps,
                              &spline_args<in>, &spline_ref<float, B, Knots, Comps>,
                              &spline_ref<double, B, Knots, Comps>);
     c.lookup = Lookup::Spline;
@@ -50,8 +50,8 @@ template <int B, int Knots, int Comps> ReportCase spline_case(const char* name) 
 }
 
 // --- filterstep: edge, s1, s2 in [-2, 2], width 1 -------------------------------------------
-void filterstep_args(std::mt19937& rng, float* in) {
-    for (int i = 0; i < 3; ++i) in[i] = sample_value(rng, -2.0f, 2.0f);
+void filterstep_args(Sampler& s, float* in) {
+    for (int i = 0; i < 3; ++i) in[i] = s.value(-2.0f, 2.0f);
     in[3] = 1.0f;
 }
 
@@ -62,7 +62,7 @@ template <typename T, int F> void filterstep_ref(const float* a, T* r) {
 
 template <int F> ReportCase filterstep_case(const char* name) {
     ReportCase c = make_case(name, "filterstep.f.fff_p",
-                             std::string("edge, s1, s2 in [-2, 2]; ") + kExtremesNote, 4, 1,
+                             "edge, s1, s2 in [-2, 2], width 1", 4, 1,
                              &filterstep_args, &filterstep_ref<float, F>,
                              &filterstep_ref<double, F>);
     c.lookup = Lookup::Filterstep;
@@ -72,10 +72,10 @@ template <int F> ReportCase filterstep_case(const char* name) {
 
 // --- transforms: a perspective-like matrix per point, entries in [-2, 2], the triple in
 // [-10, 10] ---------------------------------------------------------------------------------
-void transform_args(std::mt19937& rng, float* in) {
-    for (int i = 0; i < 16; ++i) in[i] = std::uniform_real_distribution<float>(-2, 2)(rng);
+void transform_args(Sampler& s, float* in) {
+    for (int i = 0; i < 16; ++i) in[i] = std::uniform_real_distribution<float>(-2, 2)(s.rng);
     in[15] = in[15] + 5.0f; // keeps w away from 0 for most points
-    for (int i = 16; i < 19; ++i) in[i] = sample_value(rng, -10.0f, 10.0f);
+    for (int i = 16; i < 19; ++i) in[i] = s.value(-10.0f, 10.0f);
 }
 
 template <typename T> ref::Mat4<T> matrix(const float* a) {
@@ -99,8 +99,8 @@ template <int Kind> ReportCase transform_case(const char* name, const char* call
 }
 
 // --- colour: components in [-0.1, 1.1] -------------------------------------------------------
-void color_args(std::mt19937& rng, float* in) {
-    for (int i = 0; i < 3; ++i) in[i] = sample_value(rng, -0.1f, 1.1f);
+void color_args(Sampler& s, float* in) {
+    for (int i = 0; i < 3; ++i) in[i] = s.value(-0.1f, 1.1f);
 }
 
 template <typename T, int From, int To> void color_ref(const float* a, T* r) {
@@ -111,7 +111,7 @@ template <typename T, int From, int To> void color_ref(const float* a, T* r) {
 
 template <int From, int To> ReportCase color_case(const char* name) {
     ReportCase c = make_case(name, "ctransform",
-                             std::string("components in [-0.1, 1.1]; ") + kExtremesNote, 3, 3,
+                             "components in [-0.1, 1.1]", 3, 3,
                              &color_args, &color_ref<float, From, To>, &color_ref<double, From, To>);
     c.lookup = Lookup::Ctransform;
     c.selector = From * 6 + To;

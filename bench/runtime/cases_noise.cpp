@@ -17,20 +17,20 @@ F3 f3(const float* p) {
     return {p[0], p[1], p[2]};
 }
 
-template <int N> void coords(std::mt19937& rng, float* in) {
-    for (int i = 0; i < N; ++i) in[i] = sample_value(rng, -50.0f, 50.0f);
+template <int N> void coords(Sampler& s, float* in) {
+    for (int i = 0; i < N; ++i) in[i] = s.value(-50.0f, 50.0f);
 }
 
 // Coordinates, then periods: small integers mostly, a few fractional, huge or non-periodic.
-template <int N> void coords_periods(std::mt19937& rng, float* in) {
-    coords<N>(rng, in);
+template <int N> void coords_periods(Sampler& s, float* in) {
+    coords<N>(s, in);
     static constexpr float kPeriods[] = {2, 3, 4, 5, 8, 16, 32, 3.5f, 255.9f, 0.5f, 1e9f};
     std::uniform_int_distribution<size_t> pick(0, std::size(kPeriods) - 1);
-    for (int i = 0; i < N; ++i) in[N + i] = kPeriods[pick(rng)];
+    for (int i = 0; i < N; ++i) in[N + i] = kPeriods[pick(s.rng)];
 }
 
-void random_keys(std::mt19937& rng, float* in) {
-    uint32_t keys[4] = {uint32_t(rng()), uint32_t(rng()), uint32_t(rng()), uint32_t(rng()) & 15u};
+void random_keys(Sampler& s, float* in) {
+    uint32_t keys[4] = {uint32_t(s.rng()), uint32_t(s.rng()), uint32_t(s.rng()), uint32_t(s.rng()) & 15u};
     std::memcpy(in, keys, sizeof keys);
 }
 
@@ -43,7 +43,7 @@ uint32_t key(const float* in, int i) {
 } // namespace
 
 std::vector<ReportCase> noise_cases() {
-    const std::string box = std::string("coordinates in [-50, 50]; ") + kExtremesNote;
+    const std::string box = "coordinates in [-50, 50]";
     const std::string periodic = box + "; periods 2..32, 3.5, 255.9, 0.5, 1e9";
     return {
         make_case("noise 1-D", "noise.f.f", box, 1, 1, &coords<1>,

@@ -80,13 +80,13 @@ template <typename Body> double median_seconds_per_call(Body body, int repetitio
 
 } // namespace
 
-Inputs sample_inputs(const ReportCase& c, size_t count, uint32_t seed) {
+Inputs sample_inputs(const ReportCase& c, size_t count, uint32_t seed, bool extremes) {
     Inputs in;
     in.in = c.in;
     in.count = count;
     in.values.resize(count * size_t(c.in));
-    std::mt19937 rng(seed);
-    for (size_t i = 0; i < count; ++i) c.sample(rng, in.values.data() + i * size_t(c.in));
+    Sampler s{std::mt19937(seed), extremes};
+    for (size_t i = 0; i < count; ++i) c.sample(s, in.values.data() + i * size_t(c.in));
     return in;
 }
 

@@ -18,7 +18,8 @@ struct Inputs {
     const float* point(size_t i) const { return values.data() + i * size_t(in); }
 };
 
-Inputs sample_inputs(const ReportCase& c, size_t count, uint32_t seed);
+// `count` points of the case's domain; with `extremes`, one value in 16 is an extreme one.
+Inputs sample_inputs(const ReportCase& c, size_t count, uint32_t seed, bool extremes);
 
 // The double reference of every point: count × out values.
 std::vector<double> double_reference(const ReportCase& c, const Inputs& in);

@@ -24,7 +24,8 @@ struct Options {
 
 struct Row {
     std::string target, tier; // target "scalar" with tier "ref" is the float reference
-    ErrorStats errors;
+    ErrorStats errors;        // on the case's domain
+    ErrorStats extremes;      // on the domain with one value in 16 extreme
     double ns_per_lane = 0, speedup = 1;
 };
 
@@ -92,13 +93,22 @@ bool parse(int argc, char** argv, Options& o) {
     return true;
 }
 
+// The inputs of one case: its domain, the domain with extremes, and a timing set (with
+// extremes too, since a batch carries whatever the shader computed).
+struct CaseInputs {
+    Inputs domain, extremes, timing;
+};
+
 CaseResult run_case(const ReportCase& c, const Options& o, uint32_t seed) {
     CaseResult result{&c, {}};
-    const Inputs errors_in = sample_inputs(c, o.points, seed);
-    const Inputs timing_in = sample_inputs(c, kTimingPoints, seed + 1);
-    const std::vector<double> want = double_reference(c, errors_in);
-    Row scalar{"scalar", "ref", errors_of(float_reference_results(c, errors_in), want),
-               scalar_ns_per_point(c, timing_in, o.repetitions), 1.0};
+    const CaseInputs in{sample_inputs(c, o.points, seed, false),
+                        sample_inputs(c, o.points, seed + 1, true),
+                        sample_inputs(c, kTimingPoints, seed + 2, true)};
+    const std::vector<double> domain_want = double_reference(c, in.domain);
+    const std::vector<double> extremes_want = double_reference(c, in.extremes);
+    Row scalar{"scalar", "ref", errors_of(float_reference_results(c, in.domain), domain_want),
+               errors_of(float_reference_results(c, in.extremes), extremes_want),
+               scalar_ns_per_point(c, in.timing, o.repetitions), 1.0};
     result.rows.push_back(scalar);
     for (rt::Target t : kTargets) {
         if (!rt::target_supported(t)) continue;
@@ -107,8 +117,9 @@ CaseResult run_case(const ReportCase& c, const Options& o, uint32_t seed) {
             rt::Kernel k = find_case_kernel(c, t, p, &spline);
             if (!k && !spline) continue;
             Row r{rt::target_name(t), p == rt::Precision::Fast ? "fast" : "exact",
-                  errors_of(kernel_results(c, t, k, spline, errors_in), want),
-                  kernel_ns_per_lane(c, t, k, spline, timing_in, o.repetitions), 0.0};
+                  errors_of(kernel_results(c, t, k, spline, in.domain), domain_want),
+                  errors_of(kernel_results(c, t, k, spline, in.extremes), extremes_want),
+                  kernel_ns_per_lane(c, t, k, spline, in.timing, o.repetitions), 0.0};
             r.speedup = scalar.ns_per_lane / r.ns_per_lane;
             result.rows.push_back(r);
         }
@@ -117,18 +128,23 @@ CaseResult run_case(const ReportCase& c, const Options& o, uint32_t seed) {
 }
 
 void print_table(const std::vector<CaseResult>& results, const Options& o) {
-    std::printf("sljit runtime report: error against runtime/ref's double instantiation over %zu "
-                "points per case,\nthread CPU time per lane over %zu points (median of %d repetitions); "
-                "scalar ref = runtime/ref float, one point per call\n",
-                o.points, kTimingPoints, o.repetitions);
+    std::printf(
+        "sljit runtime report: error against runtime/ref's double instantiation, %zu points per "
+        "case on its\ndomain, and %zu more with one value in 16 extreme (+-1e7, +-1e20, +-Inf, "
+        "NaN, denormals, +-0, -3e9);\nthread CPU time per lane over %zu points (median of %d "
+        "repetitions). scalar ref = runtime/ref float,\none point per call. ULPs are float ULPs "
+        "at the reference value (unbounded near a zero of the\nfunction: read max abs there); "
+        "mism = results where exactly one side is Inf or NaN.\n",
+        o.points, o.points, kTimingPoints, o.repetitions);
     for (const CaseResult& r : results) {
         std::printf("\n%s  [%s]  %s\n", r.c->name.c_str(), r.c->callee.c_str(), r.c->domain.c_str());
-        std::printf("  %-7s %-6s %12s %10s %12s %6s %10s %8s\n", "target", "tier", "max abs",
-                    "max ulp", "rms", "mism", "ns/lane", "speed-up");
+        std::printf("  %-7s %-6s %11s %10s %11s | %11s %6s | %9s %8s\n", "target", "tier",
+                    "max abs", "max ulp", "rms", "ext max ulp", "mism", "ns/lane", "speed-up");
         for (const Row& row : r.rows)
-            std::printf("  %-7s %-6s %12.3e %10.2f %12.3e %6llu %10.3f %8.1f\n", row.target.c_str(),
-                        row.tier.c_str(), row.errors.max_abs, row.errors.max_ulp, row.errors.rms,
-                        static_cast<unsigned long long>(row.errors.mismatches), row.ns_per_lane,
+            std::printf("  %-7s %-6s %11.3e %10.2f %11.3e | %11.4g %6llu | %9.3f %8.1f\n",
+                        row.target.c_str(), row.tier.c_str(), row.errors.max_abs,
+                        row.errors.max_ulp, row.errors.rms, row.extremes.max_ulp,
+                        static_cast<unsigned long long>(row.extremes.mismatches), row.ns_per_lane,
                         row.speedup);
     }
 }
@@ -177,11 +193,13 @@ void print_json(const std::vector<CaseResult>& results, const Options& o) {
         for (size_t j = 0; j < r.rows.size(); ++j) {
             const Row& row = r.rows[j];
             std::printf("%s{\"target\": \"%s\", \"tier\": \"%s\", \"max_abs\": %.6g, \"max_ulp\": "
-                        "%.6g, \"rms\": %.6g, \"mismatches\": %llu, \"ns_per_lane\": %.6g, "
-                        "\"speedup\": %.4g}",
+                        "%.6g, \"rms\": %.6g, \"extremes_max_abs\": %.6g, \"extremes_max_ulp\": "
+                        "%.6g, \"extremes_rms\": %.6g, \"extremes_mismatches\": %llu, "
+                        "\"ns_per_lane\": %.6g, \"speedup\": %.4g}",
                         j ? ", " : "", row.target.c_str(), row.tier.c_str(), row.errors.max_abs,
-                        row.errors.max_ulp, row.errors.rms,
-                        static_cast<unsigned long long>(row.errors.mismatches), row.ns_per_lane,
+                        row.errors.max_ulp, row.errors.rms, row.extremes.max_abs,
+                        row.extremes.max_ulp, row.extremes.rms,
+                        static_cast<unsigned long long>(row.extremes.mismatches), row.ns_per_lane,
                         row.speedup);
         }
         std::printf("]}");
