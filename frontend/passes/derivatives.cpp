@@ -56,7 +56,13 @@ bool Context::run() {
     make_companions();
     // Initializers run before the body, at binding: they see the globals as the renderer
     // gave them, so they read sources directly and never the body's companion slots.
-    for (SlotId s = 0; s < fn_.slots.size(); ++s) rewrite_root(fn_.slots[s].init, false);
+    // Each initializer is rebuilt outside fn_.slots, which grows as hidden globals are added.
+    for (SlotId s = 0; s < fn_.slots.size(); ++s) {
+        if (fn_.slots[s].init.empty()) continue;
+        Region init = std::move(fn_.slots[s].init);
+        rewrite_root(init, false);
+        fn_.slots[s].init = std::move(init);
+    }
     rewrite_root(fn_.body, true);
     bool replaced = false;
     for (ValueId r : replacement_) replaced = replaced || r != kNoValue;

@@ -179,6 +179,22 @@ TEST(Derivatives, StoredThenReloadedLocal) {
     }
 }
 
+TEST(Derivatives, InAParameterDefaultAndThroughALocalArray) {
+    // Initializers see the globals as given; array elements carry companions like scalars.
+    Batch b = run_on_grid<float>(compile(R"(
+        surface t(varying float w = Du(u * u)) {
+            float a[3] = {0, 0, 0};
+            uniform float i;
+            for (i = 0; i < 3; i += 1) a[i] = u * i;
+            Ci = color(w, Du(a[2]), Dv(a[1] + v));
+        })"));
+    for (size_t i = 0; i < b.count(); ++i) {
+        EXPECT_FLOAT_EQ(at(b, "Ci", i, 0), 2 * at(b, "u", i));
+        EXPECT_FLOAT_EQ(at(b, "Ci", i, 1), 2);
+        EXPECT_FLOAT_EQ(at(b, "Ci", i, 2), 1);
+    }
+}
+
 TEST(Derivatives, DisplacedPlaneNormal) {
     // P' = P + 0.1u²N with N = (0, 0, −1): ∂P'/∂u = (2, 0, −0.2u), ∂P'/∂v = (0, −2, 0), so
     // calculatenormal(P') = (−0.4u, 0, −4).
