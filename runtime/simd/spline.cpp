@@ -22,6 +22,9 @@ constexpr Basis kBases[kSplineBases] = {
     {{{0, 0, 0, 0}, {0, 0, 0, 0}, {0, -1, 1, 0}, {0, 1, 0, 0}}, 1, 1},     // linear
 };
 
+// Up to this many segments the kernel selects knots instead of gathering them.
+constexpr int kMaxSelectSegments = 8;
+
 // Row `row` of M times the four knots: nonzero entries only, in order (so an infinite knot
 // never meets a zero coefficient), divided unless the divisor is 1; an all-zero row is 0.
 template <int B, Precision P> VF coefficient(int row, const VF (&k)[4]) {
@@ -58,16 +61,26 @@ void spline_kernel(const float* in, float* out, uint32_t count) {
     VI seg = hn::Min(hn::ConvertTo(di, hn::Floor(x)), hn::Set(di, nsegs - 1));
     VF t = x - hn::ConvertTo(DF(), seg);
     // Knot j of component c of lane i sits at ((seg·step + j)·Comps + c)·W + i past the value.
+    // With few segments, loading every segment's knots and selecting by seg beats gathers
+    // (AVX2's gather costs about a load per lane); both read the same values.
+    const float* knots = in + lanes();
+    auto knot_row = [&](int knot, int c) { return load_arg(knots, size_t(knot * Comps + c)); };
+    const bool select = nsegs <= kMaxSelectSegments;
     const VI w = hn::Set(di, int(lanes()));
     const VI lane = hn::Iota(di, 0);
     const VI first = seg * hn::Set(di, b.step);
-    const float* knots = in + lanes();
     for (int c = 0; c < Comps; ++c) {
         VF k[4];
         for (int j = 0; j < 4; ++j) {
-            VI knot = first + hn::Set(di, j);
-            VI index = (knot * hn::Set(di, Comps) + hn::Set(di, c)) * w + lane;
-            k[j] = hn::GatherIndex(DF(), knots, index);
+            if (select) {
+                k[j] = knot_row(j, c);
+                for (int s = 1; s < nsegs; ++s)
+                    k[j] = hn::IfThenElse(hn::RebindMask(DF(), seg == hn::Set(di, s)),
+                                          knot_row(s * b.step + j, c), k[j]);
+            } else {
+                VI index = ((first + hn::Set(di, j)) * hn::Set(di, Comps) + hn::Set(di, c)) * w + lane;
+                k[j] = hn::GatherIndex(DF(), knots, index);
+            }
         }
         VF c0 = coefficient<B, P>(0, k), c1 = coefficient<B, P>(1, k);
         VF c2 = coefficient<B, P>(2, k), c3 = coefficient<B, P>(3, k);
