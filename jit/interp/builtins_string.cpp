@@ -96,12 +96,19 @@ template <typename T> void add_string_builtins(BuiltinTable<T>& t) {
         for (const Value<T>* a : c.args) s += a->str();
         c.result->s[0] = s;
     };
-    // shadername(): this shader's name; shadername(kind): it again when kind names this
-    // shader's kind ("surface", "light", …), else "" (the other shaders of a group are not
-    // known to a single run).
+    // shadername(): this shader's name; shadername(kind): the group's shader of that kind
+    // ("surface", "displacement", "atmosphere" or "volume", "light": the current light inside
+    // illuminance), this shader when it is of that kind, else "".
     t["shadername.s."] = [](CallCtx<T>& c) { c.result->s[0] = c.fn->name; };
     t["shadername.s.s"] = [](CallCtx<T>& c) {
-        c.result->s[0] = c.s(0) == ir::shader_kind_name(c.fn->kind) ? c.fn->name : std::string();
+        ir::ShaderKind kind;
+        const std::string& asked = c.s(0);
+        c.result->s[0].clear();
+        if (!ir::shader_kind_by_name(asked == "atmosphere" ? "volume" : asked, kind)) return;
+        const ir::Function* named = kind == c.fn->kind ? c.fn : nullptr;
+        if (!named && kind == ir::ShaderKind::Light && c.light) named = c.light->params.fn;
+        if (!named && c.group) named = c.group->shader(kind).fn;
+        if (named) c.result->s[0] = named->name;
     };
     // match(pattern, subject): 1 when the regular expression (POSIX extended) matches some
     // part of subject; a malformed pattern warns and gives 0.

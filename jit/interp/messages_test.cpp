@@ -4,6 +4,8 @@
 // types that cannot be assigned give 0 and leave the variable alone.
 #include "jit/interp/test_util.h"
 
+#include "sljit/texture.h"
+
 #include <cmath>
 
 namespace sljit::interp {
@@ -144,6 +146,76 @@ TEST(Messages, WavyOldPReachesTheSurface) {
         for (size_t i = 0; i < b.count(); ++i) {
             EXPECT_EQ(var3(b, "Ci", i), var3(before, "P", i)) << i << (with_wavy ? " with" : " without");
             moved = moved || !(var3(b, "P", i) == var3(before, "P", i));
+        }
+        EXPECT_EQ(moved, with_wavy);
+    }
+}
+
+// shadername(kind) names the group's members; "light" the current light.
+TEST(Messages, ShadernameNamesTheGroup) {
+    Group g;
+    g.displacement = tree_shader("tests/shaders/seed/wavy.sl");
+    g.surface = text_shader(R"(
+        surface names() {
+            printf("%s %s %s|", shadername("displacement"), shadername("atmosphere"), shadername("surface"));
+            illuminance(P) { printf("%s|", shadername("light")); }
+        })");
+    g.lights.push_back(tree_shader("shadeops/shaders/pointlight.sl"));
+    g.atmosphere = tree_shader("shadeops/shaders/fog.sl");
+    std::string printed;
+    RunOptions opts;
+    opts.print_output = &printed;
+    Batch b = facing_grid<float>(2, 1);
+    auto errors = run_group(g, b, opts);
+    ASSERT_TRUE(errors.empty()) << errors[0];
+    EXPECT_EQ(printed, "wavy fog names|pointlight|");
+}
+
+// A texture whose colour at (s, t) is (s, t, 0): what prepainted paints shows where it looked.
+class CoordinateTexture final : public TextureService {
+public:
+    LookupStatus texture(const std::string&, const TextureOptions&, const LaneSet& lanes,
+                         const TextureQuad& quad, int channels, float* const* out) const override {
+        for (size_t i = 0; i < lanes.count; ++i) {
+            if (!lanes.on(i)) continue;
+            for (int c = 0; c < channels; ++c) out[c][i] = c == 0 ? quad.s[0][i] : c == 1 ? quad.t[0][i] : 0;
+        }
+        return {};
+    }
+    LookupStatus environment(const std::string&, const TextureOptions&, const LaneSet&,
+                             const VectorQuad&, int, float* const*) const override {
+        return {false, "no environments here"};
+    }
+    LookupStatus shadow(const std::string&, const TextureOptions&, const LaneSet&, const VectorQuad&,
+                        float*) const override {
+        return {false, "no shadows here"};
+    }
+    bool texture_info(const std::string&, const std::string&, TextureInfoValue&) const override {
+        return false;
+    }
+};
+
+// The seed's wavy + prepainted, verbatim: with wavy, prepainted paints from wavy's oldP (the
+// undisplaced point); without it, from P. N is tilted so that the displacement moves x and y.
+TEST(Messages, SeedWavyAndPrepainted) {
+    CoordinateTexture texture;
+    RunOptions opts;
+    opts.textures = &texture;
+    for (bool with_wavy : {true, false}) {
+        Group g;
+        if (with_wavy) g.displacement = tree_shader("tests/shaders/seed/wavy.sl");
+        g.surface = tree_shader("tests/shaders/seed/prepainted.sl");
+        Batch b = facing_grid<float>(6, 3);
+        auto& N = *b.find("N");
+        for (size_t i = 0; i < b.count(); ++i) N.at(0, i) = 0.8f;
+        Batch before = b;
+        auto errors = run_group(g, b, opts);
+        ASSERT_TRUE(errors.empty()) << errors[0];
+        bool moved = false;
+        for (size_t i = 0; i < b.count(); ++i) {
+            const ref::Vec3<float> p = var3(before, "P", i);
+            EXPECT_EQ(var3(b, "Ci", i), (ref::Vec3<float>{0.5f * p.x, 0.5f * p.y, 0})) << i;
+            moved = moved || var3(b, "P", i).x != p.x;
         }
         EXPECT_EQ(moved, with_wavy);
     }
