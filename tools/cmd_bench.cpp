@@ -2,7 +2,7 @@
 // throughput of one shader on every backend that runs here, as a table or JSON.
 #include "tools/backends.h"
 #include "tools/bench/stats.h"
-#include "tools/bench/slices.h"
+#include "tools/bench/parallel_shade.h"
 #include "tools/cli_options.h"
 #include "tools/grid.h"
 #include "tools/group_options.h"
@@ -13,12 +13,10 @@
 #include "bench/runtime/runtime_report.h"
 #endif
 
-#include <atomic>
 #include <cstring>
 #include <optional>
 #include <cstdio>
 #include <cstdlib>
-#include <thread>
 
 namespace sljit::cli {
 
@@ -146,37 +144,6 @@ struct BackendFigures {
     int spills = 0;
     std::string error;
 };
-
-// Shades every slice once on `threads` threads; returns seconds, or -1 with `error` set.
-template <typename T>
-double shade_slices(const CompiledShader& shader, std::vector<Slice<T>>& slices,
-                    const interp::RunOptions& base, int threads, std::string& error) {
-    std::atomic<size_t> next{0};
-    std::atomic<bool> failed{false};
-    std::vector<std::string> first_errors;
-    auto work = [&]() {
-        interp::RunOptions opts = base;
-        for (size_t k; (k = next.fetch_add(1)) < slices.size();) {
-            opts.first_point_index = static_cast<uint32_t>(slices[k].first);
-            std::vector<std::string> e = shader.run(slices[k].batch, opts);
-            if (!e.empty() && !failed.exchange(true)) first_errors = std::move(e);
-        }
-    };
-    double t0 = now_seconds();
-    if (threads <= 1) {
-        work();
-    } else {
-        std::vector<std::thread> pool;
-        for (int i = 0; i < threads; ++i) pool.emplace_back(work);
-        for (auto& t : pool) t.join();
-    }
-    double t1 = now_seconds();
-    if (failed) {
-        error = first_errors.empty() ? "run failed" : first_errors.front();
-        return -1;
-    }
-    return t1 - t0;
-}
 
 template <typename T>
 void measure_throughput(const CompiledShader& shader, const BenchArgs& a,

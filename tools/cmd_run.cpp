@@ -1,10 +1,13 @@
-// `sljit run FILE.sl`: shades a grid of points (like OSL's testshade) with the reference
-// interpreter — one shader, or a surface with its lights, displacement and atmosphere — and
-// writes the variables asked for as CSV.
+// `sljit run FILE.sl`: shades a grid of points (like OSL's testshade) on a backend — the
+// reference interpreter or a JIT — one shader, or a surface with its lights, displacement
+// and atmosphere, linked for the given parameter values — and writes the variables asked for.
+#include "tools/backends.h"
+#include "tools/bench/parallel_shade.h"
 #include "tools/cli_options.h"
 #include "tools/grid.h"
 #include "tools/group_options.h"
 #include "tools/image_output.h"
+#include "tools/link_options.h"
 #include "tools/run_output.h"
 #include "tools/texture_setup.h"
 
@@ -31,8 +34,14 @@ struct RunArgs {
     std::vector<ShaderSpec> lights;
     std::optional<ShaderSpec> displacement, atmosphere;
     uint32_t seed = 0;
+    int threads = 1;
+    bool specialize = true; // the link step; --no-specialize runs the generic code
     bool bad = false;
 };
+
+// With --threads the grid is shaded in slices of this many points, as a renderer would hand
+// them out; results do not depend on the slicing (random() is keyed by the grid index).
+constexpr size_t kThreadSlicePoints = 4096;
 
 std::vector<std::string> split(const std::string& s, char sep) {
     std::vector<std::string> out;
@@ -85,6 +94,17 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
         a.image_path = value();
     } else if (arg == "--vars") {
         a.vars = split(value(), ',');
+    } else if (arg == "--threads") {
+        std::string n = value();
+        char* end = nullptr;
+        long t = std::strtol(n.c_str(), &end, 10);
+        if (!a.bad && (n.empty() || *end || t < 1 || t > 1024)) {
+            std::fprintf(stderr, "sljit run: --threads wants a number in [1, 1024], not '%s'\n", n.c_str());
+            a.bad = true;
+        }
+        a.threads = int(t);
+    } else if (arg == "--no-specialize") {
+        a.specialize = false;
     } else if (arg == "--seed") {
         a.seed = static_cast<uint32_t>(std::strtoul(value().c_str(), nullptr, 10));
     } else if (arg == "--light" || arg == "--displacement" || arg == "--atmosphere") {
@@ -117,16 +137,24 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
 
 const char* kUsage =
     "usage: sljit run FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
-    "                 [--backend interp|interp64] [--set name=value]... [--vars Ci,Oi,...]\n"
+    "                 [--backend interp|interp64|avx2|avx512] [--threads N] [--no-specialize]\n"
+    "                 [--set name=value]... [--vars Ci,Oi,...]\n"
     "                 [--csv out.csv] [-o out.exr] [--seed N] [--light L.sl[:name=value,...]]...\n"
     "                 [--displacement D.sl[:...]] [--atmosphere A.sl[:...]]\n";
 
-// Runs the shader alone, or the group when there is one (the shader is then its surface).
+// Runs the compiled shader (or group) on the grid, in slices on --threads threads.
 template <typename T>
-int shade(const ir::Function& fn, const Group* group, const RunArgs& a, const interp::RunOptions& opts) {
+int shade(const CompiledShader& shader, const RunArgs& a, const interp::RunOptions& opts) {
     BasicBatch<T> batch = make_grid<T>(a.grid);
-    std::vector<std::string> errors =
-        group ? interp::run_group(*group, batch, opts) : interp::run(fn, batch, opts);
+    std::vector<std::string> errors;
+    if (a.threads > 1) {
+        auto slices = slice_batch(batch, kThreadSlicePoints);
+        std::string error;
+        if (shade_slices(shader, slices, opts, a.threads, error) < 0) errors.push_back(error);
+        else gather_slices(slices, batch);
+    } else {
+        errors = shader.run(batch, opts);
+    }
     for (const std::string& e : errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
     if (opts.warnings)
         for (const std::string& w : *opts.warnings)
@@ -164,9 +192,9 @@ int cmd_run(int argc, char** argv) {
         std::fputs(kUsage, stderr);
         return 2;
     }
-    if (a.backend != "interp" && a.backend != "interp64") {
-        std::fprintf(stderr, "sljit run: unknown backend '%s' (this build has interp, interp64)\n",
-                     a.backend.c_str());
+    std::string why;
+    if (!backend_available(a.backend, why)) {
+        std::fprintf(stderr, "sljit run: %s\n", why.c_str());
         return 2;
     }
     auto c = compile_file(a.common.files[0], a.common.compile);
@@ -220,8 +248,33 @@ int cmd_run(int argc, char** argv) {
                                                "--atmosphere", a.common, group->atmosphere.emplace()))
             return 1;
     }
-    const Group* g = group ? &*group : nullptr;
-    return a.backend == "interp" ? shade<float>(*fn, g, a, opts) : shade<double>(*fn, g, a, opts);
+    // The link step: each shader specialized for its instance values. Alone, the surface keeps
+    // only the outputs of --vars; in a group every output stays (message passing reads them).
+    ir::Function linked = *fn;
+    if (a.specialize) {
+        auto link_one = [&](ir::Function& f, const ParamMap& params, const std::vector<std::string>* outs) {
+            link::LinkReport r = link::link_shader(f, link_options(f, params, outs));
+            for (const std::string& e : r.errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
+            return r.errors.empty();
+        };
+        bool ok = true;
+        if (group) {
+            for (GroupShader* s : {group->displacement ? &*group->displacement : nullptr,
+                                   group->surface ? &*group->surface : nullptr,
+                                   group->atmosphere ? &*group->atmosphere : nullptr})
+                if (s) ok = link_one(s->function, s->params, nullptr) && ok;
+            for (GroupShader& l : group->lights) ok = link_one(l.function, l.params, nullptr) && ok;
+        } else {
+            ok = link_one(linked, opts.params, &a.vars);
+        }
+        if (!ok) return 1;
+    }
+    std::vector<std::string> errors;
+    std::unique_ptr<CompiledShader> shader = group ? compile_group_for_backend(a.backend, *group, errors)
+                                                   : compile_for_backend(a.backend, linked, errors);
+    for (const std::string& e : errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
+    if (!shader) return 1;
+    return shader->is_double() ? shade<double>(*shader, a, opts) : shade<float>(*shader, a, opts);
 }
 
 } // namespace sljit::cli

@@ -32,4 +32,16 @@ std::vector<Slice<T>> slice_batch(const BasicBatch<T>& whole, size_t points) {
     return out;
 }
 
+// Copies every variable of the slices back into `whole` (adding the ones the shader added),
+// the inverse of slice_batch.
+template <typename T>
+void gather_slices(const std::vector<Slice<T>>& slices, BasicBatch<T>& whole) {
+    for (const Slice<T>& s : slices)
+        for (const auto& [name, var] : s.batch) {
+            auto& dst = whole.add(name, var.components);
+            for (int c = 0; c < var.components; ++c)
+                for (size_t i = 0; i < s.batch.count(); ++i) dst.at(c, s.first + i) = var.at(c, i);
+        }
+}
+
 } // namespace sljit::cli
