@@ -156,6 +156,70 @@ TEST(GroupLights, SecondLoopAtTheSamePositionReusesTheLights) {
     EXPECT_EQ(lines, b.count()); // one light run on every point, not one per loop
 }
 
+// illuminance(category, P, axis, angle): both the category and the cone select.
+TEST(GroupLights, CategoryAndConeTogether) {
+    Group g;
+    g.surface = text_shader(R"(
+        surface both() { float n = 0; illuminance("key", P, vector(1, 0, 0), PI / 4) { n += 1; } Ci = n; })");
+    GroupShader key = category_light("key"), fill = category_light("fill");
+    key.params["from"] = num(0, 0, 1);
+    fill.params["from"] = num(0, 0, 1);
+    g.lights = {key, fill, key};
+    Batch b = facing_grid<float>(4, 1);
+    auto errors = run_group(g, b, {});
+    ASSERT_TRUE(errors.empty()) << errors[0];
+    for (size_t i = 0; i < b.count(); ++i)
+        EXPECT_EQ(var3(b, "Ci", i).x, b.find("P")->at(0, i) < 0 ? 2.0f : 0.0f) << i;
+}
+
+// The seed's diffuse() in SL (uniform nondif), compiled both ways: a light with a uniform
+// __nondiffuse = 1 is skipped, the others are not.
+TEST(GroupLights, SeedDiffuseHonoursUniformNondiffuse) {
+    for (bool either_way : {false, true}) {
+        CompileOptions opts;
+        if (either_way) opts.preprocess.defines.emplace_back("EITHER_WAY", "1");
+        auto c = compile_file(std::string(SLJIT_SOURCE_DIR) + "/tests/shaders/seed/diffuse_sl.sl", opts);
+        ASSERT_TRUE(c->ok()) << c->diags.render(false);
+        Group with_flag, without;
+        with_flag.surface = without.surface = GroupShader{c->module.functions[0], {}};
+        GroupShader skipped = text_shader(R"(
+            light flagged(float __nondiffuse = 1) { illuminate(point(0, 0, 0)) { Cl = 100; } })");
+        GroupShader seen = tree_shader("shadeops/shaders/pointlight.sl");
+        with_flag.lights = {skipped, seen};
+        without.lights = {seen};
+        Batch a = facing_grid<float>(3, 2), b = facing_grid<float>(3, 2);
+        auto errors = run_group(with_flag, a, {});
+        ASSERT_TRUE(errors.empty()) << errors[0];
+        errors = run_group(without, b, {});
+        ASSERT_TRUE(errors.empty()) << errors[0];
+        for (size_t i = 0; i < a.count(); ++i) {
+            EXPECT_EQ(var3(a, "Ci", i), var3(b, "Ci", i)) << i << (either_way ? " EITHER_WAY" : "");
+            EXPECT_GT(var3(a, "Ci", i).x, 0.0f);
+        }
+    }
+}
+
+// A light that calls ambient() itself sees no lights (and does not run itself again).
+TEST(GroupLights, LightsSeeNoLights) {
+    Group g;
+    g.surface = text_shader(R"(surface amb() { Ci = ambient(); })");
+    g.lights.push_back(text_shader(R"(light selfish() { Cl = ambient() + color(0.5); })"));
+    Batch b = facing_grid<float>(2, 2);
+    auto errors = run_group(g, b, {});
+    ASSERT_TRUE(errors.empty()) << errors[0];
+    EXPECT_EQ(var3(b, "Ci", 0), (ref::Vec3<float>{0.5f, 0.5f, 0.5f}));
+}
+
+TEST(GroupLights, EmptyBatch) {
+    Group g;
+    g.surface = tree_shader("shadeops/shaders/plastic.sl");
+    g.lights.push_back(tree_shader("shadeops/shaders/pointlight.sl"));
+    g.lights.push_back(tree_shader("shadeops/shaders/ambientlight.sl"));
+    Batch b = facing_grid<float>(0, 0);
+    auto errors = run_group(g, b, {});
+    EXPECT_TRUE(errors.empty()) << errors[0];
+}
+
 TEST(GroupLights, WrongKindsAreErrors) {
     Group g;
     g.surface = tree_shader("shadeops/shaders/pointlight.sl");

@@ -137,7 +137,9 @@ std::vector<const LightSample<T>*> GroupRunner<T>::lights(const ShaderView<T>& c
                                                           const Value<T>& position,
                                                           const std::string& category,
                                                           const std::vector<uint8_t>& region) {
-    if (lights_.empty()) return {};
+    // A light sees no lights (the verifier keeps illuminance out of lights; this also keeps
+    // the light runs from re-entering themselves).
+    if (lights_.empty() || caller.fn->kind == ir::ShaderKind::Light) return {};
     return lights_.visit(light_inputs(caller, position), category, region);
 }
 
@@ -145,7 +147,7 @@ template <typename T>
 void GroupRunner<T>::ambient(const ShaderView<T>& caller, const std::vector<uint8_t>& region,
                              Value<T>& out) {
     for (uint32_t i = 0; i < out.width; ++i) out.set3(i, {0, 0, 0});
-    if (lights_.empty()) return;
+    if (lights_.empty() || caller.fn->kind == ir::ShaderKind::Light) return; // as in lights()
     Value<T> P;
     if (!current_global(caller, batch_, "P", P) || P.kind != Kind::V3) return;
     lights_.add_ambient(light_inputs(caller, P), region, out);
