@@ -21,11 +21,12 @@ template <int N> void coords(Sampler& s, float* in) {
     for (int i = 0; i < N; ++i) in[i] = s.value(-50.0f, 50.0f);
 }
 
-// Coordinates, then periods: small integers mostly, a few fractional, huge or non-periodic.
+// Coordinates, then periods: small integers mostly, a few fractional or below 1 (not
+// periodic); with extremes also huge periods, which take the 64-bit scalar path.
 template <int N> void coords_periods(Sampler& s, float* in) {
     coords<N>(s, in);
-    static constexpr float kPeriods[] = {2, 3, 4, 5, 8, 16, 32, 3.5f, 255.9f, 0.5f, 1e9f};
-    std::uniform_int_distribution<size_t> pick(0, std::size(kPeriods) - 1);
+    static constexpr float kPeriods[] = {2, 3, 4, 5, 8, 16, 32, 3.5f, 255.9f, 0.5f, 1e9f, 3e7f};
+    std::uniform_int_distribution<size_t> pick(0, std::size(kPeriods) - (s.extremes ? 1 : 3));
     for (int i = 0; i < N; ++i) in[N + i] = kPeriods[pick(s.rng)];
 }
 
@@ -44,7 +45,7 @@ uint32_t key(const float* in, int i) {
 
 std::vector<ReportCase> noise_cases() {
     const std::string box = "coordinates in [-50, 50]";
-    const std::string periodic = box + "; periods 2..32, 3.5, 255.9, 0.5, 1e9";
+    const std::string periodic = box + "; periods 2..32, 3.5, 255.9, 0.5 (extremes: 1e9, 3e7)";
     return {
         make_case("noise 1-D", "noise.f.f", box, 1, 1, &coords<1>,
              [](const float* a, float* r) { r[0] = ref::noise(a[0]); },

@@ -93,8 +93,8 @@ bool parse(int argc, char** argv, Options& o) {
     return true;
 }
 
-// The inputs of one case: its domain, the domain with extremes, and a timing set (with
-// extremes too, since a batch carries whatever the shader computed).
+// The inputs of one case: its domain, the domain with extremes, and a timing set from the
+// domain (the typical batch; extremes only change the time of pnoise's huge periods).
 struct CaseInputs {
     Inputs domain, extremes, timing;
 };
@@ -103,7 +103,7 @@ CaseResult run_case(const ReportCase& c, const Options& o, uint32_t seed) {
     CaseResult result{&c, {}};
     const CaseInputs in{sample_inputs(c, o.points, seed, false),
                         sample_inputs(c, o.points, seed + 1, true),
-                        sample_inputs(c, kTimingPoints, seed + 2, true)};
+                        sample_inputs(c, kTimingPoints, seed + 2, false)};
     const std::vector<double> domain_want = double_reference(c, in.domain);
     const std::vector<double> extremes_want = double_reference(c, in.extremes);
     Row scalar{"scalar", "ref", errors_of(float_reference_results(c, in.domain), domain_want),
@@ -131,7 +131,7 @@ void print_table(const std::vector<CaseResult>& results, const Options& o) {
     std::printf(
         "sljit runtime report: error against runtime/ref's double instantiation, %zu points per "
         "case on its\ndomain, and %zu more with one value in 16 extreme (+-1e7, +-1e20, +-Inf, "
-        "NaN, denormals, +-0, -3e9);\nthread CPU time per lane over %zu points (median of %d "
+        "NaN, denormals, +-0, -3e9);\nthread CPU time per lane over %zu domain points (median of %d "
         "repetitions). scalar ref = runtime/ref float,\none point per call. ULPs are float ULPs "
         "at the reference value (unbounded near a zero of the\nfunction: read max abs there); "
         "mism = results where exactly one side is Inf or NaN.\n",

@@ -11,10 +11,14 @@ namespace {
 // in: D coordinates; out: 1 or 3 components (kCellnoiseSeeds[0..2]). The cells are computed
 // once and hashed per seed.
 template <int D, int Components> void cellnoise_kernel(const float* in, float* out) {
+    // Compile-time loops, unrolled so the cells stay in registers.
     VU cell[D];
+#pragma GCC unroll 4
     for (int d = 0; d < D; ++d) cell[d] = lattice_coord(load_arg(in, d)).cell;
+#pragma GCC unroll 3
     for (int s = 0; s < Components; ++s) {
         VU h = splat_u32(ref::kCellnoiseSeeds[s]);
+#pragma GCC unroll 4
         for (int d = 0; d < D; ++d) h = hash_step(h, cell[d]);
         store_result(out, size_t(s), unit_from_hash(h));
     }
@@ -25,6 +29,7 @@ template <int D, int Components> void cellnoise_kernel(const float* in, float* o
 template <int Components> void random_kernel(const float* in, float* out) {
     const VU seed = load_arg_u32(in, 0), point = load_arg_u32(in, 1);
     const VU site = load_arg_u32(in, 2), count = load_arg_u32(in, 3);
+#pragma GCC unroll 3
     for (int s = 0; s < Components; ++s) {
         VU h = hash_step(splat_u32(ref::kRandomSeeds[s]), seed);
         h = hash_step(hash_step(hash_step(h, point), site), count);

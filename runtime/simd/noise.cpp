@@ -22,6 +22,7 @@ template <int D> struct Corners {
 
 template <int D> Corners<D> plain_corners(const float* in) {
     Corners<D> c;
+#pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
         Lattice l = lattice_coord(load_arg(in, d));
         c.lo[d] = l.cell;
@@ -71,6 +72,7 @@ inline void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
 
 template <int D> Corners<D> periodic_corners(const float* in) {
     Corners<D> c;
+#pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
         VF x = load_arg(in, d);
         Lattice l = lattice_coord(x);
@@ -133,28 +135,37 @@ template <Precision P> VF lerp(VF t, VF a, VF b) {
 
 // One evaluation: the corner hashes share their prefixes (x-level hashes are computed once
 // per pair of corners), then the corner values are lerped along x, y, z, w.
+// The loops below are over compile-time counts; they are unrolled so the corner arrays
+// live in registers (GCC keeps them in memory otherwise).
 template <int D, Precision P> VF gradient_noise(const Corners<D>& c, uint32_t seed) {
     constexpr int kCorners = 1 << D;
     VU h[kCorners];
     h[0] = splat_u32(seed);
+#pragma GCC unroll 4
     for (int d = 0; d < D; ++d)
+#pragma GCC unroll 8
         for (int k = (1 << d) - 1; k >= 0; --k) {
             h[k | (1 << d)] = hash_step(h[k], c.hi[d]);
             h[k] = hash_step(h[k], c.lo[d]);
         }
     VF below[D], above[D];
+#pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
         below[d] = c.frac[d];
         above[d] = c.frac[d] - splat(1.0f);
     }
     VF value[kCorners];
+#pragma GCC unroll 16
     for (int k = 0; k < kCorners; ++k) {
         VF offset[D];
+#pragma GCC unroll 4
         for (int d = 0; d < D; ++d) offset[d] = ((k >> d) & 1) ? above[d] : below[d];
         value[k] = gradient_dot<D>(h[k], offset);
     }
+#pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
         VF w = fade<P>(c.frac[d]);
+#pragma GCC unroll 8
         for (int k = 0; k < (1 << (D - d - 1)); ++k)
             value[k] = lerp<P>(w, value[2 * k], value[2 * k + 1]);
     }
@@ -167,6 +178,7 @@ template <int D, Precision P> VF gradient_noise(const Corners<D>& c, uint32_t se
 template <int D, bool Periodic, int Components, Precision P>
 void noise_kernel(const float* in, float* out) {
     const Corners<D> c = Periodic ? periodic_corners<D>(in) : plain_corners<D>(in);
+#pragma GCC unroll 3
     for (int s = 0; s < Components; ++s)
         store_result(out, size_t(s), gradient_noise<D, P>(c, ref::kNoiseSeeds[s]));
 }

@@ -69,8 +69,10 @@ void spline_kernel(const float* in, float* out, uint32_t count) {
     const VI w = hn::Set(di, int(lanes()));
     const VI lane = hn::Iota(di, 0);
     const VI first = seg * hn::Set(di, b.step);
+#pragma GCC unroll 3
     for (int c = 0; c < Comps; ++c) {
         VF k[4];
+#pragma GCC unroll 4
         for (int j = 0; j < 4; ++j) {
             if (select) {
                 k[j] = knot_row(j, c);

@@ -14,7 +14,9 @@ struct Matrix {
 
 Matrix load_matrix(const float* in) {
     Matrix a;
+#pragma GCC unroll 4
     for (int r = 0; r < 4; ++r)
+#pragma GCC unroll 4
         for (int c = 0; c < 4; ++c) a.m[r][c] = load_arg(in, size_t(r * 4 + c));
     return a;
 }
