@@ -1,6 +1,6 @@
-// run_program: interp::run's contract (interpreter.cpp) for a compiled shader. Outputs are
-// staged and written to the batch only when the whole run succeeded, as the interpreter,
-// which writes back at the end, leaves the batch untouched on an error.
+// run_program: interp::run's contract (interpreter.cpp) for a compiled shader. A run that
+// can fail midway stages its outputs and writes them only when it succeeded, as the
+// interpreter (which writes back at the end) leaves the batch untouched on an error.
 #include "jit/common/batch_runner.h"
 
 #include "jit/common/run_state.h"
@@ -58,15 +58,31 @@ float load_f(const uint8_t* p) {
     return x;
 }
 
-// Globals into the frame: varying from the block's points (tail lanes 0), uniform from
-// point 0 in every lane, missing Cs and Os (1, 1, 1), everything else missing 0.
-void read_globals(const ShaderProgram& p, const Batch& batch, uint32_t start, uint32_t count, uint8_t* frame) {
-    const int w = p.layout.width;
+// A numeric global and the batch variable it is read from (null: missing).
+struct GlobalInput {
+    size_t slot;
+    const Batch::Variable* var;
+};
+
+std::vector<GlobalInput> global_inputs(const ShaderProgram& p, const Batch& batch) {
+    std::vector<GlobalInput> in;
     for (size_t s = 0; s < p.fn.slots.size(); ++s) {
         const ir::Slot& slot = p.fn.slots[s];
-        if (slot.kind != SlotKind::Global || !numeric(slot.type.kind) || slot.type.is_array()) continue;
-        const SlotStorage& st = p.layout.slots[s];
-        const auto* var = batch.find(slot.name);
+        if (slot.kind == SlotKind::Global && numeric(slot.type.kind) && !slot.type.is_array())
+            in.push_back({s, batch.find(slot.name)});
+    }
+    return in;
+}
+
+// Globals into the frame: varying from the block's points (tail lanes 0), uniform from
+// point 0 in every lane, missing Cs and Os (1, 1, 1), everything else missing 0.
+void read_globals(const ShaderProgram& p, const std::vector<GlobalInput>& inputs, const Batch& batch, uint32_t start,
+                  uint32_t count, uint8_t* frame) {
+    const int w = p.layout.width;
+    for (const GlobalInput& in : inputs) {
+        const ir::Slot& slot = p.fn.slots[in.slot];
+        const SlotStorage& st = p.layout.slots[in.slot];
+        const auto* var = in.var;
         for (int c = 0; c < st.comps; ++c) {
             uint8_t* at = frame + st.offset + c * w * 4;
             for (int i = 0; i < w; ++i) {
@@ -105,8 +121,25 @@ void read_light_inputs(const ShaderProgram& p, const Batch& batch, uint32_t star
 struct Output {
     ir::SlotId slot;
     int comps;
-    std::vector<float> data; // component-major over the batch
+    std::vector<float> staged; // component-major over the batch, when staging
+    float* data = nullptr;     // where the blocks write: staged, or the batch's variable
 };
+
+// Outputs go straight into the batch when nothing can stop the run after the first block
+// (only a runaway loop can, besides a built-in throwing, e.g. out of memory), every output
+// variable exists with its size, and no written global is uniform (uniform globals are read
+// from point 0, which the first block would have overwritten).
+bool write_directly(const ir::Function& fn, const Batch& batch, const std::vector<Output>& outputs) {
+    bool loops = false;
+    ir::walk(fn, [&](const ir::Inst& i) { loops = loops || i.op == ir::Opcode::Loop; });
+    if (loops) return false;
+    for (const Output& o : outputs) {
+        const ir::Slot& slot = fn.slots[o.slot];
+        const auto* var = batch.find(slot.name);
+        if (!var || var->components != o.comps || !slot.type.varying) return false;
+    }
+    return true;
+}
 
 struct FreeFrame {
     void operator()(uint8_t* p) const { std::free(p); }
@@ -128,7 +161,16 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         if (!numeric(slot.type.kind) || slot.type.is_array()) continue;
         if ((slot.kind == SlotKind::Global && written[s]) || (slot.kind == SlotKind::Param && slot.output)) {
             const int nc = ir::component_count(slot.type.kind);
-            outputs.push_back({ir::SlotId(s), nc, std::vector<float>(size_t(nc) * n, 0.0f)});
+            outputs.push_back({ir::SlotId(s), nc, {}, nullptr});
+        }
+    }
+    const bool direct = write_directly(p.fn, batch, outputs);
+    for (Output& o : outputs) {
+        if (direct) {
+            o.data = batch.find(p.fn.slots[o.slot].name)->data.data();
+        } else {
+            o.staged.assign(size_t(o.comps) * n, 0.0f);
+            o.data = o.staged.data();
         }
     }
 
@@ -147,15 +189,16 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     std::unique_ptr<uint8_t, FreeFrame> frame(static_cast<uint8_t*>(std::aligned_alloc(64, p.layout.total)));
     if (!frame) return {"@" + p.fn.name + ": cannot allocate the block frame"};
     std::memset(frame.get(), 0, p.layout.total);
+    const std::vector<GlobalInput> inputs = global_inputs(p, batch);
     for (size_t start = 0; start < n; start += size_t(w)) {
         const uint32_t count = uint32_t(std::min(n - start, size_t(w)));
         const bool run_init = start == 0 || !p.init_once;
         const uint32_t keep = run_init ? 0 : p.layout.params_end;
-        std::memset(frame.get() + keep, 0, p.layout.total - keep);
+        std::memset(frame.get() + keep, 0, uint32_t(p.layout.scratch) - keep); // scratch needs no clearing
         for (uint32_t i = 0; i < count; ++i) std::memset(frame.get() + p.layout.entry_mask + i * 4, 0xff, 4);
         const uint64_t limit = options.max_loop_iterations;
         std::memcpy(frame.get() + p.layout.loop_limit, &limit, sizeof limit);
-        read_globals(p, batch, uint32_t(start), count, frame.get());
+        read_globals(p, inputs, batch, uint32_t(start), count, frame.get());
         if (p.fn.kind == ir::ShaderKind::Light) read_light_inputs(p, batch, uint32_t(start), count, frame.get());
         st.block_start = uint32_t(start);
         st.block_count = count;
@@ -172,10 +215,8 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
                     o.data[size_t(c) * n + start + i] = load_f(frame.get() + slot.offset + (c * w + int(i)) * 4);
         }
     }
-    for (const Output& o : outputs) {
-        auto& var = batch.add(p.fn.slots[o.slot].name, o.comps);
-        var.data = o.data;
-    }
+    if (!direct)
+        for (Output& o : outputs) batch.add(p.fn.slots[o.slot].name, o.comps).data.swap(o.staged);
     if (options.warnings) {
         // Block by block, a call warns once per block where the interpreter warns once:
         // each distinct warning is reported once.
