@@ -18,14 +18,32 @@ inline VF safe_div(VF a, VF b) {
     return hn::IfThenZeroElse(b == hn::Zero(DF()), a / b);
 }
 
+// SLEEF's sin, cos and tan choose their argument reduction for the whole vector: a cheaper
+// one when every lane is below 125 in magnitude, else a longer one (Payne-Hanek beyond 39000,
+// chosen per lane). A lane's result would then change by an ULP with its neighbours' values.
+// So each lane's reduction follows from its own argument: lanes below kSmallTrig (under
+// SLEEF's 125) are evaluated with the others zeroed, the rest, when there are any, with the
+// small ones replaced by 1e30, which always selects the per-lane long path.
+constexpr float kSmallTrig = 100.0f;
+
+template <VF (*F)(VF)> VF lane_independent_trig(VF x) {
+    const MF small = hn::Abs(x) < splat(kSmallTrig);
+    const VF r = F(hn::IfThenElseZero(small, x));
+    if (hn::AllTrue(DF(), small)) return r;
+    return hn::IfThenElse(small, r, F(hn::IfThenElse(small, splat(1e30f), x)));
+}
+
 template <Precision P> VF sl_sin(VF x) {
-    return is_fast(P) ? sleef::sin_u35(x) : sleef::sin_u10(x);
+    return is_fast(P) ? lane_independent_trig<&sleef::sin_u35>(x)
+                      : lane_independent_trig<&sleef::sin_u10>(x);
 }
 template <Precision P> VF sl_cos(VF x) {
-    return is_fast(P) ? sleef::cos_u35(x) : sleef::cos_u10(x);
+    return is_fast(P) ? lane_independent_trig<&sleef::cos_u35>(x)
+                      : lane_independent_trig<&sleef::cos_u10>(x);
 }
 template <Precision P> VF sl_tan(VF x) {
-    return is_fast(P) ? sleef::tan_u35(x) : sleef::tan_u10(x);
+    return is_fast(P) ? lane_independent_trig<&sleef::tan_u35>(x)
+                      : lane_independent_trig<&sleef::tan_u10>(x);
 }
 // acos and asin clamp their input to [-1, 1] (NaN gives -1).
 template <Precision P> VF sl_asin(VF x) {
