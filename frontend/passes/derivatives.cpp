@@ -20,7 +20,7 @@ using derivs::Dir;
 bool run_derivatives(Function& fn) {
     bool any = false;
     walk(fn, [&](const Inst& i) {
-        any = any || (is_call(i.op) && derivs::classify_callee(i.name) != derivs::DerivCall::None);
+        any = any || derivs::classify_call(i) != derivs::DerivCall::None;
     });
     if (!any) return false;
     derivs::Context cx(fn, derivs::find_needs(fn));
@@ -148,7 +148,7 @@ void Context::rewrite_inst(Inst inst) {
             rewrite_region((*here)[at].regions[k]);
         return;
     }
-    DerivCall what = is_call(inst.op) ? classify_callee(inst.name) : DerivCall::None;
+    DerivCall what = classify_call(inst);
     if (what != DerivCall::None) {
         expand(inst, what); // emits the replacement and the partials of its result
         flush();

@@ -34,6 +34,10 @@ enum class DerivCall {
 };
 // Which kDerivs built-in a mangled callee is (None for every other callee).
 DerivCall classify_callee(std::string_view callee);
+// The same for an instruction: None unless it is a call of one with a result and at least
+// the value operands its signature has (hand-written IR may lack them; such a call is left
+// alone, and the backend reports it as a missing built-in).
+DerivCall classify_call(const ir::Inst& i);
 
 // Which values and slots need derivatives (derivatives_needs.cpp): the arguments of the
 // kDerivs calls and, backwards, everything they are computed from, through slots.

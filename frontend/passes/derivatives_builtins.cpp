@@ -169,7 +169,7 @@ ValueId Context::derive_call(const Inst& i, Dir d) {
         return mul(slope, dt);
     }
     if (plain && (base == "transform" || base == "vtransform" || base == "ntransform") &&
-        !args.empty()) {
+        n >= 2 && !args.empty()) {
         bool projective = false;
         for (size_t k = 0; k + 1 < n; ++k) {
             auto it = const_strings_.find(x(k));

@@ -39,6 +39,21 @@ DerivCall classify_callee(std::string_view callee) {
     return DerivCall::None;
 }
 
+DerivCall classify_call(const Inst& i) {
+    if (!is_call(i.op) || !i.has_result() || !i.slot_args.empty()) return DerivCall::None;
+    DerivCall d = classify_callee(i.name);
+    size_t needed = 1;
+    switch (d) {
+    case DerivCall::Deriv:
+    case DerivCall::FilterStep:
+    case DerivCall::Environment:
+    case DerivCall::Shadow: needed = 2; break;
+    case DerivCall::TextureExplicit: needed = 3; break;
+    default: break;
+    }
+    return i.ops.size() >= needed ? d : DerivCall::None;
+}
+
 bool has_zero_derivative(const Inst& call) {
     if (call.op == Opcode::CallSe) return true; // random(), fresnel's outputs: see IR.md
     std::string_view base, args;
@@ -85,7 +100,7 @@ private:
         if (i.op == Opcode::Store && i.slot < stores_.size()) stores_[i.slot].push_back(i.ops[0]);
         if (i.op == Opcode::StoreElem && i.slot < stores_.size())
             stores_[i.slot].push_back(i.ops[1]);
-        if (is_call(i.op) && classify_callee(i.name) != DerivCall::None) {
+        if (classify_call(i) != DerivCall::None) {
             needs_.any_call = true;
             calls_.push_back(&i);
         }
@@ -94,7 +109,7 @@ private:
     // The arguments whose derivatives the call's replacement reads; the rest (the name,
     // params) only matter to the derivative of the call's own result, seeded by visit().
     void seed(const Inst& call) {
-        switch (classify_callee(call.name)) {
+        switch (classify_call(call)) {
         case DerivCall::Du:
         case DerivCall::Dv:
         case DerivCall::Area:

@@ -3,6 +3,7 @@
 // rewrite's structure, and that shaders without derivative calls are left untouched.
 #include "frontend/passes/derivatives.h"
 
+#include "frontend/ir/parser.h"
 #include "frontend/ir/printer.h"
 #include "frontend/passes/passes.h"
 #include "frontend/pipeline.h"
@@ -341,6 +342,25 @@ TEST(Derivatives, NoDerivativeCallRemains) {
             EXPECT_EQ(derivs::classify_callee(i.name), derivs::DerivCall::None) << i.name;
         }
     });
+}
+
+TEST(Derivatives, MalformedCallsInHandWrittenIRAreLeftAlone) {
+    // The verifier does not know built-in signatures; a Du with no argument must not crash.
+    ir::Function fn;
+    std::string error;
+    ASSERT_TRUE(ir::parse_function(R"(surface @t {
+    global $Ci v.v3
+
+    %0 = call v.v3 @Du.c.c()
+    %1 = call v.f32 @filterstep.f.ff_p(%0)
+    store $Ci, %0
+}
+)",
+                                   fn, error))
+        << error;
+    std::string before = ir::print(fn);
+    EXPECT_FALSE(run_derivatives(fn));
+    EXPECT_EQ(ir::print(fn), before);
 }
 
 TEST(Derivatives, RecognizesExactlyTheBuiltinsFlaggedDerivs) {
