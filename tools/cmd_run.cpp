@@ -210,6 +210,7 @@ int cmd_run(int argc, char** argv) {
         return 1;
     }
     interp::RunOptions opts;
+    opts.spaces = grid_spaces();
     opts.seed = a.seed;
     std::unique_ptr<TextureService> textures = make_texture_service();
     opts.textures = textures.get();

@@ -52,6 +52,11 @@ template <typename T> BasicBatch<T> make_grid(GridSize size) {
     return b;
 }
 
+std::map<std::string, std::array<float, 16>> grid_spaces() {
+    const std::array<float, 16> identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    return {{"object", identity}, {"shader", identity}, {"world", identity}};
+}
+
 template BasicBatch<float> make_grid<float>(GridSize);
 template BasicBatch<double> make_grid<double>(GridSize);
 

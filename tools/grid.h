@@ -4,7 +4,10 @@
 
 #include "sljit/batch.h"
 
+#include <array>
 #include <cstddef>
+#include <map>
+#include <string>
 
 namespace sljit::cli {
 
@@ -19,5 +22,10 @@ struct GridSize {
 //   P = (2u − 1, 1 − 2v, 1), dPdu = (2, 0, 0), dPdv = (0, −2, 0), N = Ng = (0, 0, −1),
 //   E = (0, 0, 0), I = P − E, Cs = Os = (1, 1, 1), time = dtime = 0, ncomps = 3, alpha = 1.
 template <typename T> BasicBatch<T> make_grid(GridSize size);
+
+// The grid's named spaces: "object", "shader" and "world" are all camera space (identity
+// matrices), so shaders such as the standard lights (point "shader" (0, 0, 0)) run without a
+// warning; "current" and "camera" are the identity anyway.
+std::map<std::string, std::array<float, 16>> grid_spaces();
 
 } // namespace sljit::cli

@@ -5,6 +5,8 @@
 #include "jit/interp/light_geometry.h"
 #include "jit/interp/shader_io.h"
 
+#include <set>
+
 namespace sljit::interp {
 
 using ir::Kind;
@@ -79,11 +81,15 @@ template <typename T> std::vector<std::string> GroupRunner<T>::run() {
         return errors;
     }
     if (options_.warnings) {
-        for (const Stage& s : stages_)
-            options_.warnings->insert(options_.warnings->end(), s.ex->warnings.begin(),
-                                      s.ex->warnings.end());
-        options_.warnings->insert(options_.warnings->end(), lights_.warnings.begin(),
-                                  lights_.warnings.end());
+        // Each message once: a light runs once per illuminance position and would repeat its
+        // warnings (an unknown space in a parameter default) every time.
+        std::set<std::string> seen;
+        auto report = [&](const std::vector<std::string>& warnings) {
+            for (const std::string& w : warnings)
+                if (seen.insert(w).second) options_.warnings->push_back(w);
+        };
+        for (const Stage& s : stages_) report(s.ex->warnings);
+        report(lights_.warnings);
     }
     return errors;
 }
