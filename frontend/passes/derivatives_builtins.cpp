@@ -188,6 +188,12 @@ ValueId Context::derive_call(const Inst& i, Dir d) {
             return b_.call(uniform(Kind::V3), linear, a);
         }
     }
+    if (plain && base == "comp" && n >= 2) { // a component (dynamic index) of a triple or matrix
+        if (p(0) == kNoValue) return kNoValue;
+        std::vector<CallArg> a(i.ops.begin(), i.ops.end());
+        a[0] = CallArg(p(0));
+        return b_.call(uniform(Kind::F32), callee, a);
+    }
     std::vector<ValueId> partials(n);
     for (size_t k = 0; k < n; ++k) partials[k] = p(k);
     return forward_difference(i, partials, d);

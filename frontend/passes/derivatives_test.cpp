@@ -261,6 +261,15 @@ TEST(Derivatives, TextureCoordinatesDefaultToUV) {
     }
 }
 
+TEST(Derivatives, AUserVariableNamedLikeAHiddenGlobalIsRenamed) {
+    ir::Function fn = compile("surface t() { float dsdu = 2; Ci = Du(s) + dsdu; }");
+    EXPECT_EQ(fn.slots[fn.find_slot("dsdu")].kind, ir::SlotKind::Global);
+    Batch g = grid<float>();
+    g.add("dsdu", 1).data.assign(g.count(), 0.5f);
+    Batch b = run_on_grid<float>(fn, std::move(g));
+    for (size_t i = 0; i < b.count(); ++i) EXPECT_EQ(at(b, "Ci", i), 2.5f);
+}
+
 TEST(Derivatives, NoiseByForwardDifference) {
     // Other built-ins are differenced over the grid spacing, as a grid renderer does.
     Batch b = run_on_grid<float>(compile(R"(
@@ -277,7 +286,8 @@ TEST(Derivatives, MathBuiltinsAgreeWithForwardDifferences) {
                             "mix(u, v, u)",   "smoothstep(0.2, 0.8, u)", "abs(u - 0.5)",
                             "length(P)",      "distance(P, point(u, 0, 0))",
                             "clamp(u * 3, 0.5, 2)", "xcomp(normalize(P))",
-                            "zcomp(reflect(P, normalize(P + vector(u, 0, 0))))"};
+                            "zcomp(reflect(P, normalize(P + vector(u, 0, 0))))",
+                            "comp(color(u, u * u, 1), 2 * u)", "comp(matrix(u * u) * 3, 1, 1)"};
     for (const char* e : kExprs) {
         ir::Function fn = compile(std::string("surface t(output varying float d = 0, f = 0) {"
                                               " float x = ") +
