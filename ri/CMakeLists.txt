@@ -23,7 +23,10 @@ endif()
 file(GLOB SLJIT_TEXTURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/texture/*.cpp)
 list(FILTER SLJIT_TEXTURE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(sljit_texture STATIC ${SLJIT_TEXTURE_SOURCES})
-target_link_libraries(sljit_texture PUBLIC sljit_runtime_ref OpenImageIO::OpenImageIO)
+# Position-independent, and needing only header-only code of the core, so that the sljit
+# tool's OIIO module (tools/CMakeLists.txt) can link it.
+set_target_properties(sljit_texture PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(sljit_texture PUBLIC OpenImageIO::OpenImageIO)
 target_include_directories(sljit_texture PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
 
 if(NOT SLJIT_BUILD_TESTS)

@@ -1,5 +1,7 @@
-// write_image on OpenImageIO (see image_output.h).
+// write_image on OpenImageIO (image_output.h says what it writes); built into the tool's OIIO
+// module, which the tool loads when -o asks for an image (oiio_plugin.h).
 #include "tools/image_output.h"
+#include "tools/oiio_plugin.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -35,8 +37,9 @@ std::string temporary_beside(const std::string& path) {
 } // namespace
 
 template <typename T>
-bool write_image(const BasicBatch<T>& batch, GridSize grid, const std::vector<std::string>& vars,
-                 const std::string& path, std::string& error) {
+bool oiio_write_image(const BasicBatch<T>& batch, GridSize grid,
+                      const std::vector<std::string>& vars, const std::string& path,
+                      std::string& error) {
     std::vector<const typename BasicBatch<T>::Variable*> sources;
     std::vector<std::string> channel_names;
     for (const std::string& name : vars) {
@@ -85,10 +88,11 @@ bool write_image(const BasicBatch<T>& batch, GridSize grid, const std::vector<st
     return true;
 }
 
-template bool write_image<float>(const BasicBatch<float>&, GridSize, const std::vector<std::string>&,
-                                 const std::string&, std::string&);
-template bool write_image<double>(const BasicBatch<double>&, GridSize,
-                                  const std::vector<std::string>&, const std::string&,
-                                  std::string&);
+template bool oiio_write_image<float>(const BasicBatch<float>&, GridSize,
+                                      const std::vector<std::string>&, const std::string&,
+                                      std::string&);
+template bool oiio_write_image<double>(const BasicBatch<double>&, GridSize,
+                                       const std::vector<std::string>&, const std::string&,
+                                       std::string&);
 
 } // namespace sljit::cli

@@ -1,5 +1,6 @@
 // The texture service `sljit run` hands the interpreter: OpenImageIO's when the build has it
-// (texture_setup.cpp), none otherwise (oiio_absent.cpp), when lookups warn and give the fill.
+// (loaded on the first lookup, oiio_loader.cpp), none otherwise (oiio_absent.cpp), when
+// lookups warn and give the fill.
 #pragma once
 
 #include "sljit/texture.h"

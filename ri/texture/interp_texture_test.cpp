@@ -1,8 +1,8 @@
 // The interpreter's texture built-ins (jit/interp/builtins_texture.cpp) with the OIIO service
 // in RunOptions, and without any service (the core build): SL in, values out.
-#include "jit/interp/test_util.h"
+#include "jit/interp/interpreter.h"
 #include "ri/texture/oiio_texture_service.h"
-#include "ri/texture/test_textures.h"
+#include "ri/texture/test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,6 @@
 
 namespace sljit::tex {
 namespace {
-
-using interp::testing::compile_shader;
 
 // Four points at the centres of checker.tx's texels (0,0), (1,0), (0,1), (5,3), with P and
 // N given per point.
@@ -87,6 +85,24 @@ TEST(InterpTexture, EveryFormOfTexture) {
         EXPECT_NEAR(filled->at(1, i), kExpected[i][2], 1e-6f) << i; // then the fill
         EXPECT_EQ(filled->at(2, i), 0.5f) << i;
     }
+}
+
+TEST(InterpTexture, DoublePrecisionRunMatchesTheTexels) {
+    OiioTextureService ts;
+    const Batch f = make_points();
+    BatchD b(4);
+    for (const char* name : {"s", "t"}) {
+        auto& v = b.add(name, 1);
+        for (size_t i = 0; i < 4; ++i) v.at(0, i) = f.find(name)->at(0, i);
+    }
+    b.add("P", 3);
+    ir::Function fn = compile_shader("surface d(string map = \"\") { Ci = texture(map, s, t); }");
+    interp::RunOptions opts;
+    opts.textures = &ts;
+    opts.params["map"] = interp::ParamValue(texture_path("checker.tx"));
+    ASSERT_TRUE(interp::run(fn, b, opts).empty());
+    for (size_t i = 0; i < 4; ++i)
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(b.find("Ci")->at(c, i), kExpected[i][c], 1e-6) << i;
 }
 
 TEST(InterpTexture, ImplicitCoordinatesReadSAndT) {

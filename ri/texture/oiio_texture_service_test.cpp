@@ -1,13 +1,15 @@
 // OiioTextureService's texture, environment and textureinfo on the textures that
 // tests/textures/make_textures.sh makes at build time.
 #include "ri/texture/oiio_texture_service.h"
-#include "ri/texture/test_textures.h"
+#include "ri/texture/test_util.h"
 
 #include <OpenImageIO/imagebuf.h>
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 namespace sljit::tex {
 namespace {
@@ -116,6 +118,23 @@ TEST(OiioTexture, MissingFileWarnsOnceAndFills) {
     EXPECT_TRUE(second.warning.empty()) << second.warning;
     EXPECT_EQ(v, std::vector<float>(3, 0.25f));
     EXPECT_EQ(w, std::vector<float>(3, 0.25f));
+}
+
+TEST(OiioTexture, ConcurrentLookupsAgree) {
+    OiioTextureService ts; // one service, as a renderer's shading threads share it
+    std::vector<std::thread> threads;
+    std::atomic<int> wrong{0};
+    for (int k = 0; k < 4; ++k)
+        threads.emplace_back([&, k] {
+            for (int n = 0; n < 200; ++n) {
+                const int x = (n + k) % 8, y = (n / 8 + k) % 8;
+                const float expect = (x + y) % 2 == 0 ? 1.f : 0.f;
+                auto v = lookup(ts, texture_path("checker.tx"), (x + 0.5f) / 8, (y + 0.5f) / 8);
+                if (std::abs(v[0] - expect) > 1e-6f) ++wrong;
+            }
+        });
+    for (auto& t : threads) t.join();
+    EXPECT_EQ(wrong.load(), 0);
 }
 
 TEST(OiioTexture, InactiveLanesAreNotWritten) {

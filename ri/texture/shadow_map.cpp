@@ -1,8 +1,6 @@
 // Depth-map loading and percentage-closer filtering for shadow() (see shadow_map.h).
 #include "ri/texture/shadow_map.h"
 
-#include "runtime/ref/transform.h"
-
 #include <OpenImageIO/texture.h>
 
 #include <algorithm>
@@ -17,6 +15,17 @@ bool read_matrix(const OIIO::ImageSpec& spec, const char* name, ref::Mat4<float>
     if (!spec.getattribute(name, OIIO::TypeMatrix44, m)) return false;
     for (int k = 0; k < 16; ++k) out.m[k / 4][k % 4] = m[k];
     return true;
+}
+
+// p·M in RenderMan's row-vector convention with the perspective divide, as runtime/ref's
+// transform_point (kept here so the OIIO module needs only header-only code of the core):
+// w = 0 leaves x, y, z undivided.
+ref::Vec3<float> transform_point(const ref::Mat4<float>& m, const ref::Vec3<float>& p) {
+    float r[4];
+    for (int c = 0; c < 4; ++c)
+        r[c] = ((p.x * m.m[0][c] + p.y * m.m[1][c]) + p.z * m.m[2][c]) + m.m[3][c];
+    if (r[3] == 0.f) return {r[0], r[1], r[2]};
+    return {r[0] / r[3], r[1] / r[3], r[2] / r[3]};
 }
 
 constexpr int kDefaultSamples = 16;
@@ -65,8 +74,8 @@ float percentage_closer(const ShadowMap& map, const TextureOptions& options,
     float lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
     for (int k = 0; k < 4; ++k) {
         const ref::Vec3<float> p{points.x[k][i], points.y[k][i], points.z[k][i]};
-        depth += ref::transform_point(map.world_to_camera, p).z * 0.25f;
-        const ref::Vec3<float> screen = ref::transform_point(map.world_to_screen, p);
+        depth += transform_point(map.world_to_camera, p).z * 0.25f;
+        const ref::Vec3<float> screen = transform_point(map.world_to_screen, p);
         // Screen x and y run −1 … 1 with +y up; texel rows run top to bottom.
         const float x = (screen.x + 1.f) * 0.5f * float(map.width);
         const float y = (1.f - screen.y) * 0.5f * float(map.height);

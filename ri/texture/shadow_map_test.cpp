@@ -3,7 +3,7 @@
 // occluder at world z = 1 over the left half of its view, nothing over the right half).
 #include "ri/texture/oiio_texture_service.h"
 #include "ri/texture/shadow_map.h"
-#include "ri/texture/test_textures.h"
+#include "ri/texture/test_util.h"
 
 #include <gtest/gtest.h>
 
