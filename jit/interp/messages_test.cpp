@@ -151,6 +151,55 @@ TEST(Messages, WavyOldPReachesTheSurface) {
     }
 }
 
+// A light reads the surface's parameters as they are while the surface runs (an output it
+// has just written), the displacement reads them before the surface ran (its bound
+// values), and a light's Ol reaches the surface.
+TEST(Messages, LiveAndBoundValues) {
+    Group g;
+    g.displacement = text_shader(R"(
+        displacement readsurf(output varying float got = -1) { float k = -1; surface("Kd", k); got = k; })");
+    g.surface = text_shader(R"(
+        surface writer(float Kd = 0.5; output varying float mark = 0) {
+            mark = s;
+            color lit = 0, opacity = 0;
+            illuminance(P) { lit += Cl; opacity += Ol; }
+            Ci = lit;
+            Oi = opacity;
+        })",
+                            {{"Kd", num(0.3f)}});
+    g.lights.push_back(text_shader(R"(
+        light marker() {
+            float m = -1 + 0 * s; // varying, or the uniformity pass makes m uniform and a
+                                  // varying output cannot be assigned to it
+            surface("mark", m);
+            illuminate(point(0, 0, 0)) { Cl = m; Ol = 0.5; }
+        })"));
+    Batch b = facing_grid<float>(4, 2);
+    auto errors = run_group(g, b, {});
+    ASSERT_TRUE(errors.empty()) << errors[0];
+    for (size_t i = 0; i < b.count(); ++i) {
+        EXPECT_EQ(b.find("got")->at(0, i), 0.3f) << i;
+        EXPECT_EQ(var3(b, "Ci", i).x, b.find("s")->at(0, i)) << i;
+        EXPECT_EQ(var3(b, "Oi", i).y, 0.5f) << i;
+    }
+}
+
+// An atmosphere's illuminance runs the group's lights too.
+TEST(Messages, AtmosphereIlluminance) {
+    Group g;
+    g.surface = tree_shader("shadeops/shaders/constant.sl");
+    g.lights.push_back(tree_shader("shadeops/shaders/pointlight.sl", {{"from", num(0, 0, 0)}}));
+    g.atmosphere = text_shader(R"(
+        volume inscatter() { color c = 0; illuminance(P) { c += Cl; } Ci += c; })");
+    Batch b = facing_grid<float>(3, 3);
+    auto errors = run_group(g, b, {});
+    ASSERT_TRUE(errors.empty()) << errors[0];
+    for (size_t i = 0; i < b.count(); ++i) {
+        ref::Vec3<float> p = var3(b, "P", i);
+        EXPECT_FLOAT_EQ(var3(b, "Ci", i).x, 1 + 1 / ref::dot(p, p)) << i; // Cs + intensity/r²
+    }
+}
+
 // shadername(kind) names the group's members; "light" the current light.
 TEST(Messages, ShadernameNamesTheGroup) {
     Group g;
