@@ -55,25 +55,27 @@ void write_variable(const std::string& name, const Value<T>& v, BasicBatch<T>& b
         for (uint32_t i = 0; i < batch.count(); ++i) var.at(c, i) = v.get(c, i);
 }
 
-template <typename T>
-void apply_override(const ir::Slot& slot, const ParamValue& p, Value<T>& v,
-                    std::vector<std::string>& errors) {
+// Why the override does not fit the parameter on `count` points, or "" when it does: a
+// string for a string, else one value (1, 3 or 16 numbers per element) or, for a varying
+// parameter, one per point.
+std::string override_mismatch(const ir::Slot& slot, const ParamValue& p, size_t count) {
+    if (slot.type.kind == Kind::Str)
+        return p.is_string ? "" : "parameter " + slot.name + " is a string; the override is not";
+    const size_t one = size_t(ir::component_count(slot.type.kind)) *
+                       (slot.type.is_array() ? slot.type.count : 1);
+    const bool per_point = slot.type.varying && count > 1 && p.numbers.size() == one * count;
+    if (p.is_string || !numeric(slot.type.kind) || (p.numbers.size() != one && !per_point))
+        return "override of parameter " + slot.name + " needs " + std::to_string(one) + " numbers" +
+               (slot.type.varying ? " (or that many per point)" : "");
+    return "";
+}
+
+template <typename T> void apply_override(const ir::Slot& slot, const ParamValue& p, Value<T>& v) {
     if (slot.type.kind == Kind::Str) {
-        if (!p.is_string) {
-            errors.push_back("parameter " + slot.name + " is a string; the override is not");
-            return;
-        }
         for (auto& s : v.s) s = p.text; // every element of a string array
         return;
     }
-    const size_t nc = size_t(v.comps());
-    const size_t one = nc * v.elems; // one value for every point
-    const bool per_point = v.varying && v.width > 1 && p.numbers.size() == one * v.width;
-    if (p.is_string || !numeric(slot.type.kind) || (p.numbers.size() != one && !per_point)) {
-        errors.push_back("override of parameter " + slot.name + " needs " + std::to_string(one) +
-                         " numbers" + (v.varying ? " (or that many per point)" : ""));
-        return;
-    }
+    const bool per_point = p.numbers.size() == v.f.size() && v.width > 1;
     for (size_t k = 0; k < v.f.size(); ++k) {
         // v.f is (element, component, point); a per-point override is laid out the same way.
         v.f[k] = T(per_point ? p.numbers[k] : p.numbers[k / v.width]);
@@ -103,14 +105,8 @@ std::vector<std::string> check_shader(const ir::Function& fn, const ParamMap& pa
             errors.push_back("override of " + name + ", which is not a parameter of @" + fn.name);
             continue;
         }
-        // The same test apply_override makes, before anything runs.
-        const ir::Slot& slot = fn.slots[s];
-        Value<float> shape;
-        shape.init(slot.type.kind, slot.type.varying, uint32_t(count),
-                   slot.type.is_array() ? slot.type.count : 1);
-        std::vector<std::string> mismatch;
-        apply_override(slot, value, shape, mismatch);
-        for (const std::string& m : mismatch) errors.push_back("@" + fn.name + ": " + m);
+        std::string mismatch = override_mismatch(fn.slots[s], value, count);
+        if (!mismatch.empty()) errors.push_back("@" + fn.name + ": " + mismatch);
     }
     return errors;
 }
@@ -130,7 +126,10 @@ void bind_params(Executor<T>& ex, const ParamMap& params, std::vector<std::strin
         if (slot.kind != SlotKind::Param) continue;
         ex.run_init(ir::SlotId(s));
         auto it = params.find(slot.name);
-        if (it != params.end()) apply_override(slot, it->second, ex.slots[s], errors);
+        if (it == params.end()) continue;
+        std::string mismatch = override_mismatch(slot, it->second, ex.lanes());
+        if (mismatch.empty()) apply_override(slot, it->second, ex.slots[s]);
+        else errors.push_back(mismatch);
     }
 }
 
