@@ -36,8 +36,8 @@ struct ReportCase {
     FloatRefFn float_ref = nullptr;
     DoubleRefFn double_ref = nullptr;
     Lookup lookup = Lookup::Named;
-    int selector = 0;           // spline basis (+8: triple knots), filter, or from·6 + to
-    uint32_t knot_count = 0;    // spline only
+    int selector = 0;            // spline basis (+8: triple knots), filter, or from·6 + to
+    uint32_t knot_count = 0;     // spline only
     bool integer_result = false; // cellnoise, random: errors are exact bit counts
 };
 
@@ -54,6 +54,5 @@ std::vector<ReportCase> geometry_cases();
 ReportCase make_case(std::string name, std::string callee, std::string domain, int in, int out,
                      SampleFn sample, FloatRefFn float_ref, DoubleRefFn double_ref,
                      bool integer_result = false);
-
 
 } // namespace sljit::bench

@@ -21,28 +21,31 @@ template <typename T, typename R> void put(const ref::Vec3<T>& v, R* r) {
 // --- spline: the value in [-0.1, 1.1], knots in [-10, 10] -----------------------------------
 template <int N> void spline_args(Sampler& s, float* in) {
     in[0] = s.value(-0.1f, 1.1f);
-    for (int i = 1; i < N; ++i) in[i] = std::uniform_real_distribution<float>(-10, 10)(s.rng);
+    for (int i = 1; i < N; ++i)
+        in[i] = std::uniform_real_distribution<float>(-10, 10)(s.rng);
 }
 
 template <typename T, int B, int Knots, int Comps> void spline_ref(const float* a, T* r) {
     const auto basis = static_cast<ref::SplineBasis>(B);
     if constexpr (Comps == 1) {
         T knots[Knots];
-        for (int k = 0; k < Knots; ++k) knots[k] = T(a[1 + k]);
+        for (int k = 0; k < Knots; ++k)
+            knots[k] = T(a[1 + k]);
         r[0] = ref::spline<T>(basis, T(a[0]), std::span<const T>(knots, Knots));
     } else {
         ref::Vec3<T> knots[Knots];
-        for (int k = 0; k < Knots; ++k) knots[k] = vec<T>(a + 1 + 3 * k);
+        for (int k = 0; k < Knots; ++k)
+            knots[k] = vec<T>(a + 1 + 3 * k);
         put(ref::spline<T>(basis, T(a[0]), std::span<const ref::Vec3<T>>(knots, Knots)), r);
     }
 }
 
 template <int B, int Knots, int Comps> ReportCase spline_case(const char* name) {
     constexpr int in = 1 + Knots * Comps;
-    ReportCase c = make_case(name, std::to_string(Knots) + " knots",
-                             "value in [-0.1, 1.1], knots in [-10, 10]", in, Comps,
-                             &spline_args<in>, &spline_ref<float, B, Knots, Comps>,
-                             &spline_ref<double, B, Knots, Comps>);
+    ReportCase c =
+        make_case(name, std::to_string(Knots) + " knots",
+                  "value in [-0.1, 1.1], knots in [-10, 10]", in, Comps, &spline_args<in>,
+                  &spline_ref<float, B, Knots, Comps>, &spline_ref<double, B, Knots, Comps>);
     c.lookup = Lookup::Spline;
     c.selector = B + (Comps == 3 ? 8 : 0);
     c.knot_count = Knots;
@@ -51,7 +54,8 @@ template <int B, int Knots, int Comps> ReportCase spline_case(const char* name) 
 
 // --- filterstep: edge, s1, s2 in [-2, 2], width 1 -------------------------------------------
 void filterstep_args(Sampler& s, float* in) {
-    for (int i = 0; i < 3; ++i) in[i] = s.value(-2.0f, 2.0f);
+    for (int i = 0; i < 3; ++i)
+        in[i] = s.value(-2.0f, 2.0f);
     in[3] = 1.0f;
 }
 
@@ -61,10 +65,9 @@ template <typename T, int F> void filterstep_ref(const float* a, T* r) {
 }
 
 template <int F> ReportCase filterstep_case(const char* name) {
-    ReportCase c = make_case(name, "filterstep.f.fff_p",
-                             "edge, s1, s2 in [-2, 2], width 1", 4, 1,
-                             &filterstep_args, &filterstep_ref<float, F>,
-                             &filterstep_ref<double, F>);
+    ReportCase c =
+        make_case(name, "filterstep.f.fff_p", "edge, s1, s2 in [-2, 2], width 1", 4, 1,
+                  &filterstep_args, &filterstep_ref<float, F>, &filterstep_ref<double, F>);
     c.lookup = Lookup::Filterstep;
     c.selector = F;
     return c;
@@ -73,34 +76,38 @@ template <int F> ReportCase filterstep_case(const char* name) {
 // --- transforms: a perspective-like matrix per point, entries in [-2, 2], the triple in
 // [-10, 10] ---------------------------------------------------------------------------------
 void transform_args(Sampler& s, float* in) {
-    for (int i = 0; i < 16; ++i) in[i] = std::uniform_real_distribution<float>(-2, 2)(s.rng);
+    for (int i = 0; i < 16; ++i)
+        in[i] = std::uniform_real_distribution<float>(-2, 2)(s.rng);
     in[15] = in[15] + 5.0f; // keeps w away from 0 for most points
-    for (int i = 16; i < 19; ++i) in[i] = s.value(-10.0f, 10.0f);
+    for (int i = 16; i < 19; ++i)
+        in[i] = s.value(-10.0f, 10.0f);
 }
 
 template <typename T> ref::Mat4<T> matrix(const float* a) {
     ref::Mat4<T> m;
-    for (int i = 0; i < 16; ++i) m.m[i / 4][i % 4] = T(a[i]);
+    for (int i = 0; i < 16; ++i)
+        m.m[i / 4][i % 4] = T(a[i]);
     return m;
 }
 
 template <typename T, int Kind> void transform_ref(const float* a, T* r) {
     const ref::Mat4<T> m = matrix<T>(a);
     const ref::Vec3<T> v = vec<T>(a + 16);
-    put(Kind == 0 ? ref::transform_point(m, v)
-                  : Kind == 1 ? ref::transform_vector(m, v) : ref::transform_normal(m, v),
+    put(Kind == 0   ? ref::transform_point(m, v)
+        : Kind == 1 ? ref::transform_vector(m, v)
+                    : ref::transform_normal(m, v),
         r);
 }
 
 template <int Kind> ReportCase transform_case(const char* name, const char* callee) {
-    return make_case(name, callee, "matrix entries in [-2, 2] (+5 on m33), triple in [-10, 10]",
-                     19, 3, &transform_args, &transform_ref<float, Kind>,
-                     &transform_ref<double, Kind>);
+    return make_case(name, callee, "matrix entries in [-2, 2] (+5 on m33), triple in [-10, 10]", 19,
+                     3, &transform_args, &transform_ref<float, Kind>, &transform_ref<double, Kind>);
 }
 
 // --- colour: components in [-0.1, 1.1] -------------------------------------------------------
 void color_args(Sampler& s, float* in) {
-    for (int i = 0; i < 3; ++i) in[i] = s.value(-0.1f, 1.1f);
+    for (int i = 0; i < 3; ++i)
+        in[i] = s.value(-0.1f, 1.1f);
 }
 
 template <typename T, int From, int To> void color_ref(const float* a, T* r) {
@@ -110,9 +117,8 @@ template <typename T, int From, int To> void color_ref(const float* a, T* r) {
 }
 
 template <int From, int To> ReportCase color_case(const char* name) {
-    ReportCase c = make_case(name, "ctransform",
-                             "components in [-0.1, 1.1]", 3, 3,
-                             &color_args, &color_ref<float, From, To>, &color_ref<double, From, To>);
+    ReportCase c = make_case(name, "ctransform", "components in [-0.1, 1.1]", 3, 3, &color_args,
+                             &color_ref<float, From, To>, &color_ref<double, From, To>);
     c.lookup = Lookup::Ctransform;
     c.selector = From * 6 + To;
     return c;

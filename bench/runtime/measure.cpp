@@ -25,8 +25,8 @@ struct AlignedFloats {
 // Blocks of W lanes in the ABI's layout, one after another: block b holds points b·W … .
 struct Blocks {
     Blocks(const ReportCase& c, rt::Target t, const Inputs& in)
-        : w(size_t(rt::width(t))), count((in.count + w - 1) / w),
-          stride(size_t(c.in) * w), storage(count * stride) {
+        : w(size_t(rt::width(t))), count((in.count + w - 1) / w), stride(size_t(c.in) * w),
+          storage(count * stride) {
         for (size_t b = 0; b < count; ++b)
             for (size_t lane = 0; lane < w; ++lane) {
                 size_t i = std::min(b * w + lane, in.count - 1); // pad with the last point
@@ -86,13 +86,15 @@ Inputs sample_inputs(const ReportCase& c, size_t count, uint32_t seed, bool extr
     in.count = count;
     in.values.resize(count * size_t(c.in));
     Sampler s{std::mt19937(seed), extremes};
-    for (size_t i = 0; i < count; ++i) c.sample(s, in.values.data() + i * size_t(c.in));
+    for (size_t i = 0; i < count; ++i)
+        c.sample(s, in.values.data() + i * size_t(c.in));
     return in;
 }
 
 std::vector<double> double_reference(const ReportCase& c, const Inputs& in) {
     std::vector<double> out(in.count * size_t(c.out));
-    for (size_t i = 0; i < in.count; ++i) c.double_ref(in.point(i), out.data() + i * size_t(c.out));
+    for (size_t i = 0; i < in.count; ++i)
+        c.double_ref(in.point(i), out.data() + i * size_t(c.out));
     return out;
 }
 
@@ -120,7 +122,8 @@ ErrorStats errors_of(const std::vector<float>& got, const std::vector<double>& w
 
 std::vector<float> float_reference_results(const ReportCase& c, const Inputs& in) {
     std::vector<float> out(in.count * size_t(c.out));
-    for (size_t i = 0; i < in.count; ++i) c.float_ref(in.point(i), out.data() + i * size_t(c.out));
+    for (size_t i = 0; i < in.count; ++i)
+        c.float_ref(in.point(i), out.data() + i * size_t(c.out));
     return out;
 }
 
@@ -136,7 +139,8 @@ std::vector<float> kernel_results(const ReportCase& c, rt::Target t, rt::Kernel 
             k(blocks.block(b), out.data);
         for (size_t lane = 0; lane < blocks.w && b * blocks.w + lane < in.count; ++lane)
             for (size_t comp = 0; comp < size_t(c.out); ++comp)
-                results[(b * blocks.w + lane) * size_t(c.out) + comp] = out.data[comp * blocks.w + lane];
+                results[(b * blocks.w + lane) * size_t(c.out) + comp] =
+                    out.data[comp * blocks.w + lane];
     }
     return results;
 }

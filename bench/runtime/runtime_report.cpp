@@ -59,7 +59,8 @@ bool parse(int argc, char** argv, Options& o) {
             char* end = nullptr;
             out = std::strtol(v, &end, 10);
             if (*v == '\0' || *end != '\0' || out < lo || out > hi) {
-                std::fprintf(stderr, "sljit_runtime_report: %s wants a number in %ld..%ld, not '%s'\n",
+                std::fprintf(stderr,
+                             "sljit_runtime_report: %s wants a number in %ld..%ld, not '%s'\n",
                              what, lo, hi, v);
                 return false;
             }
@@ -106,9 +107,12 @@ CaseResult run_case(const ReportCase& c, const Options& o, uint32_t seed) {
                         sample_inputs(c, kTimingPoints, seed + 2, false)};
     const std::vector<double> domain_want = double_reference(c, in.domain);
     const std::vector<double> extremes_want = double_reference(c, in.extremes);
-    Row scalar{"scalar", "ref", errors_of(float_reference_results(c, in.domain), domain_want),
+    Row scalar{"scalar",
+               "ref",
+               errors_of(float_reference_results(c, in.domain), domain_want),
                errors_of(float_reference_results(c, in.extremes), extremes_want),
-               scalar_ns_per_point(c, in.timing, o.repetitions), 1.0};
+               scalar_ns_per_point(c, in.timing, o.repetitions),
+               1.0};
     result.rows.push_back(scalar);
     for (rt::Target t : kTargets) {
         if (!rt::target_supported(t)) continue;
@@ -116,10 +120,12 @@ CaseResult run_case(const ReportCase& c, const Options& o, uint32_t seed) {
             rt::SplineKernel spline = nullptr;
             rt::Kernel k = find_case_kernel(c, t, p, &spline);
             if (!k && !spline) continue;
-            Row r{rt::target_name(t), p == rt::Precision::Fast ? "fast" : "exact",
+            Row r{rt::target_name(t),
+                  p == rt::Precision::Fast ? "fast" : "exact",
                   errors_of(kernel_results(c, t, k, spline, in.domain), domain_want),
                   errors_of(kernel_results(c, t, k, spline, in.extremes), extremes_want),
-                  kernel_ns_per_lane(c, t, k, spline, in.timing, o.repetitions), 0.0};
+                  kernel_ns_per_lane(c, t, k, spline, in.timing, o.repetitions),
+                  0.0};
             r.speedup = scalar.ns_per_lane / r.ns_per_lane;
             result.rows.push_back(r);
         }
@@ -131,13 +137,15 @@ void print_table(const std::vector<CaseResult>& results, const Options& o) {
     std::printf(
         "sljit runtime report: error against runtime/ref's double instantiation, %zu points per "
         "case on its\ndomain, and %zu more with one value in 16 extreme (+-1e7, +-1e20, +-Inf, "
-        "NaN, denormals, +-0, -3e9);\nthread CPU time per lane over %zu domain points (median of %d "
+        "NaN, denormals, +-0, -3e9);\nthread CPU time per lane over %zu domain points (median of "
+        "%d "
         "repetitions). scalar ref = runtime/ref float,\none point per call. ULPs are float ULPs "
         "at the reference value (unbounded near a zero of the\nfunction: read max abs there); "
         "mism = results where exactly one side is Inf or NaN.\n",
         o.points, o.points, kTimingPoints, o.repetitions);
     for (const CaseResult& r : results) {
-        std::printf("\n%s  [%s]  %s\n", r.c->name.c_str(), r.c->callee.c_str(), r.c->domain.c_str());
+        std::printf("\n%s  [%s]  %s\n", r.c->name.c_str(), r.c->callee.c_str(),
+                    r.c->domain.c_str());
         std::printf("  %-7s %-6s %11s %10s %11s | %11s %6s | %9s %8s\n", "target", "tier",
                     "max abs", "max ulp", "rms", "ext max ulp", "mism", "ns/lane", "speed-up");
         for (const Row& row : r.rows)
@@ -162,18 +170,23 @@ void print_goals(const std::vector<CaseResult>& results) {
     const Row* avx2 = find("noise 3-D", "avx2");
     const Row* avx512 = find("noise 3-D", "avx512");
     if (!avx2) return;
-    std::printf("\ngoals: AVX2 noise 3-D speed-up over the scalar reference %.1f (goal >= 6)", avx2->speedup);
+    std::printf("\ngoals: AVX2 noise 3-D speed-up over the scalar reference %.1f (goal >= 6)",
+                avx2->speedup);
     if (avx512)
-        std::printf("; AVX-512 over AVX2 %.2f (goal >= 1.6)", avx2->ns_per_lane / avx512->ns_per_lane);
+        std::printf("; AVX-512 over AVX2 %.2f (goal >= 1.6)",
+                    avx2->ns_per_lane / avx512->ns_per_lane);
     std::printf("\n");
 }
 
 void print_json_string(const std::string& s) {
     std::putchar('"');
     for (char ch : s) {
-        if (ch == '"' || ch == '\\') std::printf("\\%c", ch);
-        else if (static_cast<unsigned char>(ch) < 0x20) std::printf("\\u%04x", ch);
-        else std::putchar(ch);
+        if (ch == '"' || ch == '\\')
+            std::printf("\\%c", ch);
+        else if (static_cast<unsigned char>(ch) < 0x20)
+            std::printf("\\u%04x", ch);
+        else
+            std::putchar(ch);
     }
     std::putchar('"');
 }
@@ -237,7 +250,8 @@ int runtime_report(int argc, char** argv) {
     }
     std::vector<CaseResult> results;
     uint32_t seed = 1;
-    for (const ReportCase& c : cases) results.push_back(run_case(c, o, seed += 2));
+    for (const ReportCase& c : cases)
+        results.push_back(run_case(c, o, seed += 2));
     if (o.json) {
         print_json(results, o);
     } else {

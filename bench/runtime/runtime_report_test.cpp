@@ -12,7 +12,8 @@ namespace {
 int run(std::vector<std::string> args) {
     args.insert(args.begin(), "sljit_runtime_report");
     std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
+    for (std::string& a : args)
+        argv.push_back(a.data());
     return runtime_report(int(argv.size()), argv.data());
 }
 
@@ -20,8 +21,8 @@ int run(std::vector<std::string> args) {
 // error against the double reference, and the JSON says so.
 TEST(RuntimeReport, JsonForOneCase) {
     testing::internal::CaptureStdout();
-    const int status = run({"--json", "--filter", "cellnoise 1-D", "--points", "256",
-                            "--repetitions", "1"});
+    const int status =
+        run({"--json", "--filter", "cellnoise 1-D", "--points", "256", "--repetitions", "1"});
     const std::string out = testing::internal::GetCapturedStdout();
     EXPECT_EQ(status, 0);
     EXPECT_NE(out.find("\"name\": \"cellnoise 1-D\""), std::string::npos);

@@ -14,12 +14,14 @@ template <int D, int Components> void cellnoise_kernel(const float* in, float* o
     // Compile-time loops, unrolled so the cells stay in registers.
     VU cell[D];
 #pragma GCC unroll 4
-    for (int d = 0; d < D; ++d) cell[d] = lattice_coord(load_arg(in, d)).cell;
+    for (int d = 0; d < D; ++d)
+        cell[d] = lattice_coord(load_arg(in, d)).cell;
 #pragma GCC unroll 3
     for (int s = 0; s < Components; ++s) {
         VU h = splat_u32(ref::kCellnoiseSeeds[s]);
 #pragma GCC unroll 4
-        for (int d = 0; d < D; ++d) h = hash_step(h, cell[d]);
+        for (int d = 0; d < D; ++d)
+            h = hash_step(h, cell[d]);
         store_result(out, size_t(s), unit_from_hash(h));
     }
 }

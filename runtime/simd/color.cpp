@@ -35,10 +35,9 @@ Mat3f columns_of(ref::Vec3<double> (*convert)(const ref::Vec3<double>&)) {
 }
 
 const ColorMatrices& matrices() {
-    static const ColorMatrices m = {columns_of(&ref::rgb_to_xyz<double>),
-                                    columns_of(&ref::xyz_to_rgb<double>),
-                                    columns_of(&ref::rgb_to_yiq<double>),
-                                    columns_of(&ref::yiq_to_rgb<double>)};
+    static const ColorMatrices m = {
+        columns_of(&ref::rgb_to_xyz<double>), columns_of(&ref::xyz_to_rgb<double>),
+        columns_of(&ref::rgb_to_yiq<double>), columns_of(&ref::yiq_to_rgb<double>)};
     return m;
 }
 
@@ -130,7 +129,8 @@ Color hsl_to_rgb(const Color& c) {
     const VF third = splat(float(1.0 / 3.0));
     Color r{hsl_channel(m1, m2, h + third), hsl_channel(m1, m2, h), hsl_channel(m1, m2, h - third)};
     MF grey = s == hn::Zero(DF());
-    return {hn::IfThenElse(grey, l, r.x), hn::IfThenElse(grey, l, r.y), hn::IfThenElse(grey, l, r.z)};
+    return {hn::IfThenElse(grey, l, r.x), hn::IfThenElse(grey, l, r.y),
+            hn::IfThenElse(grey, l, r.z)};
 }
 
 // Black (X + Y + Z = 0) gets D65's chromaticity.
@@ -147,21 +147,33 @@ Color xyy_to_xyz(const Color& c) {
 }
 
 template <ColorSpace S> Color to_rgb(const Color& c) {
-    if constexpr (S == ColorSpace::kHsv) return hsv_to_rgb(c);
-    else if constexpr (S == ColorSpace::kHsl) return hsl_to_rgb(c);
-    else if constexpr (S == ColorSpace::kXyz) return apply(matrices().xyz_to_rgb, c);
-    else if constexpr (S == ColorSpace::kXyY) return apply(matrices().xyz_to_rgb, xyy_to_xyz(c));
-    else if constexpr (S == ColorSpace::kYiq) return apply(matrices().yiq_to_rgb, c);
-    else return c;
+    if constexpr (S == ColorSpace::kHsv)
+        return hsv_to_rgb(c);
+    else if constexpr (S == ColorSpace::kHsl)
+        return hsl_to_rgb(c);
+    else if constexpr (S == ColorSpace::kXyz)
+        return apply(matrices().xyz_to_rgb, c);
+    else if constexpr (S == ColorSpace::kXyY)
+        return apply(matrices().xyz_to_rgb, xyy_to_xyz(c));
+    else if constexpr (S == ColorSpace::kYiq)
+        return apply(matrices().yiq_to_rgb, c);
+    else
+        return c;
 }
 
 template <ColorSpace S> Color from_rgb(const Color& c) {
-    if constexpr (S == ColorSpace::kHsv) return rgb_to_hsv(c);
-    else if constexpr (S == ColorSpace::kHsl) return rgb_to_hsl(c);
-    else if constexpr (S == ColorSpace::kXyz) return apply(matrices().rgb_to_xyz, c);
-    else if constexpr (S == ColorSpace::kXyY) return xyz_to_xyy(apply(matrices().rgb_to_xyz, c));
-    else if constexpr (S == ColorSpace::kYiq) return apply(matrices().rgb_to_yiq, c);
-    else return c;
+    if constexpr (S == ColorSpace::kHsv)
+        return rgb_to_hsv(c);
+    else if constexpr (S == ColorSpace::kHsl)
+        return rgb_to_hsl(c);
+    else if constexpr (S == ColorSpace::kXyz)
+        return apply(matrices().rgb_to_xyz, c);
+    else if constexpr (S == ColorSpace::kXyY)
+        return xyz_to_xyy(apply(matrices().rgb_to_xyz, c));
+    else if constexpr (S == ColorSpace::kYiq)
+        return apply(matrices().rgb_to_yiq, c);
+    else
+        return c;
 }
 
 // ref::ctransform(from, to, C): through rgb, even when from == to.

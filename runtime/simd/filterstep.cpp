@@ -65,7 +65,8 @@ template <StepFilter F, Precision P> VF filterstep_centered(VF edge, VF c, VF w)
 
 // in: edge, c, w.
 template <StepFilter F, Precision P> void centered_kernel(const float* in, float* out) {
-    store_result(out, 0, filterstep_centered<F, P>(load_arg(in, 0), load_arg(in, 1), load_arg(in, 2)));
+    store_result(out, 0,
+                 filterstep_centered<F, P>(load_arg(in, 0), load_arg(in, 1), load_arg(in, 2)));
 }
 
 // in: edge, s1, s2, width: c = (s1 + s2)/2, w = |s2 - s1|·width.
@@ -92,7 +93,8 @@ void add_filterstep_kernels(TargetTable& t) {
     add_filter<StepFilter::kCatmullRom>(t);
     add_filter<StepFilter::kGaussian>(t);
     // The callee's default filter (SPEC.md: catmull-rom) for a call without "filter".
-    add_named(t, "filterstep", "fff_p", 'f', &interval_kernel<StepFilter::kCatmullRom, Precision::Exact>,
+    add_named(t, "filterstep", "fff_p", 'f',
+              &interval_kernel<StepFilter::kCatmullRom, Precision::Exact>,
               &interval_kernel<StepFilter::kCatmullRom, Precision::Fast>);
 }
 

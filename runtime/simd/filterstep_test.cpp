@@ -8,8 +8,8 @@ namespace {
 
 using ref::StepFilter;
 
-constexpr StepFilter kFilters[] = {StepFilter::kBox, StepFilter::kTriangle,
-                                   StepFilter::kCatmullRom, StepFilter::kGaussian};
+constexpr StepFilter kFilters[] = {StepFilter::kBox, StepFilter::kTriangle, StepFilter::kCatmullRom,
+                                   StepFilter::kGaussian};
 
 // Bound against the float reference: bit-exact, except the Gaussian (SLEEF's and glibc's erf
 // are each within 1 ULP: 2 ULP of erf, times 1/(2·erf(√2)) ≈ 0.52, plus the final rounding)
@@ -21,8 +21,8 @@ float bound(StepFilter f, Precision p) {
 }
 
 bool within(float got, float want, float tol) {
-    return tol == 0.0f ? same_value(got, want) : (std::isnan(got) && std::isnan(want)) ||
-                                                     std::fabs(got - want) <= tol;
+    return tol == 0.0f ? same_value(got, want)
+                       : (std::isnan(got) && std::isnan(want)) || std::fabs(got - want) <= tol;
 }
 
 class FilterstepKernelTest : public TargetTest {};
@@ -61,8 +61,9 @@ TEST_P(FilterstepKernelTest, CenteredFormMatchesTheReference) {
 
 TEST_P(FilterstepKernelTest, DefaultCalleeIsCatmullRom) {
     std::vector<Point> in = sample_points(4, 200, -2.0f, 2.0f, false);
-    EXPECT_EQ(run_points(target(), find_kernel(target(), "filterstep.f.fff_p"), in, 1),
-              run_points(target(), find_filterstep_kernel(target(), StepFilter::kCatmullRom), in, 1));
+    EXPECT_EQ(
+        run_points(target(), find_kernel(target(), "filterstep.f.fff_p"), in, 1),
+        run_points(target(), find_filterstep_kernel(target(), StepFilter::kCatmullRom), in, 1));
 }
 
 SLJIT_INSTANTIATE_TARGETS(FilterstepKernelTest);

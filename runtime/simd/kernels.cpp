@@ -12,8 +12,8 @@
 
 namespace sljit::rt {
 
-void add_named(TargetTable& t, const char* name, const char* args, char result,
-               Kernel exact, Kernel fast) {
+void add_named(TargetTable& t, const char* name, const char* args, char result, Kernel exact,
+               Kernel fast) {
     if (t.named_count >= kMaxNamedKernels) {
         std::fprintf(stderr, "sljit: runtime kernel table full (raise kMaxNamedKernels)\n");
         std::abort();

@@ -84,7 +84,8 @@ TEST_P(LanesTest, GarbageLanesDoNotDisturbValidOnes) {
                           std::bit_cast<uint32_t>(out_dirty->f[c * w + lane]))
                     << k.what << " component " << c << " lane " << lane;
         // Nothing beyond the three result components is written.
-        for (size_t i = 3 * w; i < kComponents * w; ++i) ASSERT_EQ(out_dirty->f[i], 0.0f) << k.what;
+        for (size_t i = 3 * w; i < kComponents * w; ++i)
+            ASSERT_EQ(out_dirty->f[i], 0.0f) << k.what;
     }
 }
 

@@ -39,8 +39,8 @@ inline void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
     const DI di;
     VF period = hn::Floor(hn::IfThenElseZero(hn::IsFinite(p), p));
     MF periodic = period >= splat(1.0f);
-    MF wide = hn::And(periodic, hn::Or(period >= splat(0x1p24f),
-                                       hn::Abs(l.floor) >= splat(0x1p24f)));
+    MF wide =
+        hn::And(periodic, hn::Or(period >= splat(0x1p24f), hn::Abs(l.floor) >= splat(0x1p24f)));
     MF fast = hn::AndNot(wide, periodic);
     VF pf = hn::IfThenElse(fast, period, splat(1.0f));
     VF cf = hn::IfThenElseZero(fast, l.floor);
@@ -112,7 +112,7 @@ template <int D> VF gradient_dot(VU h, const VF (&d)[D]) {
         VU zero_at = hn::And(hn::ShiftRight<3>(h), splat_u32(3));
         MF skip0 = to_float_mask(zero_at == hn::Zero(DU()));
         MF skip_to1 = to_float_mask(hn::And(zero_at, splat_u32(2)) == hn::Zero(DU())); // ≤ 1
-        MF skip_to2 = to_float_mask(zero_at != splat_u32(3));                           // ≤ 2
+        MF skip_to2 = to_float_mask(zero_at != splat_u32(3));                          // ≤ 2
         VF a = hn::IfThenElse(skip0, d[1], d[0]);
         VF b = hn::IfThenElse(skip_to1, d[2], d[1]);
         VF c = hn::IfThenElse(skip_to2, d[3], d[2]);
@@ -124,7 +124,8 @@ template <int D> VF gradient_dot(VU h, const VF (&d)[D]) {
 // Perlin's quintic, ((t·t)·t)·(t·(t·6 - 15) + 10); the fast tier fuses the inner Horner.
 template <Precision P> VF fade(VF t) {
     if constexpr (P == Precision::Fast)
-        return ((t * t) * t) * hn::MulAdd(t, hn::MulAdd(t, splat(6.0f), splat(-15.0f)), splat(10.0f));
+        return ((t * t) * t) *
+               hn::MulAdd(t, hn::MulAdd(t, splat(6.0f), splat(-15.0f)), splat(10.0f));
     return ((t * t) * t) * (t * (t * splat(6.0f) - splat(15.0f)) + splat(10.0f));
 }
 
@@ -159,7 +160,8 @@ template <int D, Precision P> VF gradient_noise(const Corners<D>& c, uint32_t se
     for (int k = 0; k < kCorners; ++k) {
         VF offset[D];
 #pragma GCC unroll 4
-        for (int d = 0; d < D; ++d) offset[d] = ((k >> d) & 1) ? above[d] : below[d];
+        for (int d = 0; d < D; ++d)
+            offset[d] = ((k >> d) & 1) ? above[d] : below[d];
         value[k] = gradient_dot<D>(h[k], offset);
     }
 #pragma GCC unroll 4
@@ -183,8 +185,7 @@ void noise_kernel(const float* in, float* out) {
         store_result(out, size_t(s), gradient_noise<D, P>(c, ref::kNoiseSeeds[s]));
 }
 
-template <int D, bool Periodic>
-void add_forms(TargetTable& t, const char* name, const char* args) {
+template <int D, bool Periodic> void add_forms(TargetTable& t, const char* name, const char* args) {
     add_named(t, name, args, 'f', &noise_kernel<D, Periodic, 1, Precision::Exact>,
               &noise_kernel<D, Periodic, 1, Precision::Fast>);
     add_named(t, name, args, 'c', &noise_kernel<D, Periodic, 3, Precision::Exact>,

@@ -27,15 +27,24 @@ std::vector<NoiseForm> noise_forms() {
     return {
         {"noise.f.f", 1, 1, [](const Point& a) { return one(ref::noise(a[0])); }},
         {"noise.f.ff", 2, 1, [](const Point& a) { return one(ref::noise(a[0], a[1])); }},
-        {"noise.f.p", 3, 1, [](const Point& a) { return one(ref::noise(V3{a[0], a[1], a[2]})); }},
+        {"noise.f.p", 3, 1,
+         [](const Point& a) {
+             return one(ref::noise(V3{a[0], a[1], a[2]}));
+         }},
         {"noise.f.pf", 4, 1,
-         [](const Point& a) { return one(ref::noise(V3{a[0], a[1], a[2]}, a[3])); }},
+         [](const Point& a) {
+             return one(ref::noise(V3{a[0], a[1], a[2]}, a[3]));
+         }},
         {"noise.c.f", 1, 3, [](const Point& a) { return three(ref::noise_vec3(a[0])); }},
         {"noise.p.ff", 2, 3, [](const Point& a) { return three(ref::noise_vec3(a[0], a[1])); }},
         {"noise.v.p", 3, 3,
-         [](const Point& a) { return three(ref::noise_vec3(V3{a[0], a[1], a[2]})); }},
+         [](const Point& a) {
+             return three(ref::noise_vec3(V3{a[0], a[1], a[2]}));
+         }},
         {"noise.c.pf", 4, 3,
-         [](const Point& a) { return three(ref::noise_vec3(V3{a[0], a[1], a[2]}, a[3])); }},
+         [](const Point& a) {
+             return three(ref::noise_vec3(V3{a[0], a[1], a[2]}, a[3]));
+         }},
         {"pnoise.f.ff", 2, 1, [](const Point& a) { return one(ref::pnoise(a[0], a[1])); }},
         {"pnoise.f.ffff", 4, 1,
          [](const Point& a) { return one(ref::pnoise(a[0], a[1], a[2], a[3])); }},
@@ -54,8 +63,7 @@ std::vector<NoiseForm> noise_forms() {
          }},
         {"pnoise.c.pfpf", 8, 3,
          [](const Point& a) {
-             return three(
-                 ref::pnoise_vec3(V3{a[0], a[1], a[2]}, a[3], V3{a[4], a[5], a[6]}, a[7]));
+             return three(ref::pnoise_vec3(V3{a[0], a[1], a[2]}, a[3], V3{a[4], a[5], a[6]}, a[7]));
          }},
     };
 }
@@ -66,16 +74,29 @@ std::vector<Point> periodic_points(const NoiseForm& f, int count, bool extremes)
     const int dims = f.in / 2;
     std::vector<Point> points = sample_points(f.in, count, -40.0f, 40.0f, extremes);
     std::mt19937 rng = make_rng();
-    const float periods[] = {1.0f, 2.0f, 3.5f, 4.0f, 7.0f, 16.0f, 255.9f, 0.5f, 0.0f, -3.0f,
-                             3e7f, 1e20f, std::numeric_limits<float>::infinity()};
+    const float periods[] = {1.0f,
+                             2.0f,
+                             3.5f,
+                             4.0f,
+                             7.0f,
+                             16.0f,
+                             255.9f,
+                             0.5f,
+                             0.0f,
+                             -3.0f,
+                             3e7f,
+                             1e20f,
+                             std::numeric_limits<float>::infinity()};
     std::uniform_int_distribution<size_t> pick(0, std::size(periods) - 1);
     for (Point& p : points)
-        for (int d = 0; d < dims; ++d) p[size_t(dims + d)] = periods[pick(rng)];
+        for (int d = 0; d < dims; ++d)
+            p[size_t(dims + d)] = periods[pick(rng)];
     return points;
 }
 
 std::vector<Point> inputs_for(const NoiseForm& f, int count, bool extremes) {
-    if (std::string_view(f.callee).starts_with("pnoise")) return periodic_points(f, count, extremes);
+    if (std::string_view(f.callee).starts_with("pnoise"))
+        return periodic_points(f, count, extremes);
     return sample_points(f.in, count, -50.0f, 50.0f, extremes);
 }
 
@@ -123,9 +144,10 @@ TEST_P(NoiseKernelTest, InRangeAndFiniteAtExtremes) {
         for (Precision p : {Precision::Exact, Precision::Fast}) {
             std::vector<Point> in = inputs_for(f, 500, true);
             for (Point& pt : in)
-                for (float& c : pt) c = c * 1e18f; // most coordinates far beyond 2^32 cells
-            std::vector<Point> got = run_points(target(), find_kernel(target(), f.callee, p), in,
-                                                f.out);
+                for (float& c : pt)
+                    c = c * 1e18f; // most coordinates far beyond 2^32 cells
+            std::vector<Point> got =
+                run_points(target(), find_kernel(target(), f.callee, p), in, f.out);
             for (const Point& r : got)
                 for (float v : r) {
                     ASSERT_TRUE(v >= 0.0f && v <= 1.0f) << f.callee << " gave " << v;
@@ -139,21 +161,25 @@ TEST_P(NoiseKernelTest, GarbageLanesDoNotDisturbValidOnes) {
     const int w = width(target());
     Kernel k = find_kernel(target(), "pnoise.c.pp", Precision::Exact);
     std::vector<Point> clean = sample_points(6, w, -5.0f, 5.0f, false);
-    for (Point& p : clean) p[3] = p[4] = p[5] = 4.0f;
+    for (Point& p : clean)
+        p[3] = p[4] = p[5] = 4.0f;
     std::vector<Point> mixed = clean;
     const std::vector<float> ex = extreme_values();
     for (int lane = 1; lane < w; lane += 2)
-        for (size_t c = 0; c < 6; ++c) mixed[size_t(lane)][c] = ex[(size_t(lane) + c) % ex.size()];
+        for (size_t c = 0; c < 6; ++c)
+            mixed[size_t(lane)][c] = ex[(size_t(lane) + c) % ex.size()];
     std::vector<Point> a = run_points(target(), k, clean, 3), b = run_points(target(), k, mixed, 3);
     for (int lane = 0; lane < w; lane += 2)
-        for (int c = 0; c < 3; ++c) EXPECT_TRUE(same_value(a[size_t(lane)][c], b[size_t(lane)][c]));
+        for (int c = 0; c < 3; ++c)
+            EXPECT_TRUE(same_value(a[size_t(lane)][c], b[size_t(lane)][c]));
 }
 
 TEST_P(NoiseKernelTest, LatticeIsExactlyOneHalfAndPeriodic) {
     Kernel noise = find_kernel(target(), "noise.f.p");
     Kernel pnoise = find_kernel(target(), "pnoise.f.pp");
     std::vector<Point> lattice = {{0, 0, 0}, {-3, 7, 12}, {1e6f, -2e6f, 5}};
-    for (const Point& r : run_points(target(), noise, lattice, 1)) EXPECT_EQ(r[0], 0.5f);
+    for (const Point& r : run_points(target(), noise, lattice, 1))
+        EXPECT_EQ(r[0], 0.5f);
     std::vector<Point> a = {{0.3f, 1.7f, -2.2f, 4, 4, 4}}, b = {{4.3f, -2.3f, 5.8f, 4, 4, 4}};
     EXPECT_EQ(run_points(target(), pnoise, a, 1)[0][0], run_points(target(), pnoise, b, 1)[0][0]);
 }

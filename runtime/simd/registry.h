@@ -21,9 +21,9 @@ struct NamedKernel {
     Kernel fast;
 };
 
-inline constexpr int kSplineBases = 5;   // ORDER: ref::SplineBasis
-inline constexpr int kStepFilters = 4;   // ORDER: ref::StepFilter
-inline constexpr int kColorSpaces = 6;   // ORDER: ref::ColorSpace
+inline constexpr int kSplineBases = 5; // ORDER: ref::SplineBasis
+inline constexpr int kStepFilters = 4; // ORDER: ref::StepFilter
+inline constexpr int kColorSpaces = 6; // ORDER: ref::ColorSpace
 inline constexpr int kMaxNamedKernels = 256;
 
 struct TargetTable {
@@ -38,8 +38,8 @@ struct TargetTable {
 
 // Appends one named kernel (defined in kernels.cpp; a full table is a programming error and
 // aborts).
-void add_named(TargetTable& t, const char* name, const char* args, char result,
-               Kernel exact, Kernel fast);
+void add_named(TargetTable& t, const char* name, const char* args, char result, Kernel exact,
+               Kernel fast);
 
 // Filled by target_table.cpp of each compiled target: Highway names the per-target namespaces
 // N_AVX2, N_AVX3 (AVX-512) and N_NEON.

@@ -52,7 +52,8 @@ template <int B, int Comps, Precision P>
 void spline_kernel(const float* in, float* out, uint32_t count) {
     constexpr Basis b = kBases[B];
     if (count < 4) {
-        for (int c = 0; c < Comps; ++c) store_result(out, size_t(c), hn::Zero(DF()));
+        for (int c = 0; c < Comps; ++c)
+            store_result(out, size_t(c), hn::Zero(DF()));
         return;
     }
     const DI di;
@@ -80,7 +81,8 @@ void spline_kernel(const float* in, float* out, uint32_t count) {
                     k[j] = hn::IfThenElse(hn::RebindMask(DF(), seg == hn::Set(di, s)),
                                           knot_row(s * b.step + j, c), k[j]);
             } else {
-                VI index = ((first + hn::Set(di, j)) * hn::Set(di, Comps) + hn::Set(di, c)) * w + lane;
+                VI index =
+                    ((first + hn::Set(di, j)) * hn::Set(di, Comps) + hn::Set(di, c)) * w + lane;
                 k[j] = hn::GatherIndex(DF(), knots, index);
             }
         }

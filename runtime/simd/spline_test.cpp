@@ -28,7 +28,8 @@ Point reference(SplineBasis b, int comps, const Point& p) {
     const size_t n = (p.size() - 1) / size_t(comps);
     if (comps == 1) return {ref::spline<float>(b, p[0], std::span<const float>(p.data() + 1, n))};
     std::vector<ref::Vec3<float>> knots(n);
-    for (size_t k = 0; k < n; ++k) knots[k] = {p[1 + 3 * k], p[2 + 3 * k], p[3 + 3 * k]};
+    for (size_t k = 0; k < n; ++k)
+        knots[k] = {p[1 + 3 * k], p[2 + 3 * k], p[3 + 3 * k]};
     ref::Vec3<float> r = ref::spline<float>(b, p[0], std::span<const ref::Vec3<float>>(knots));
     return {r.x, r.y, r.z};
 }
@@ -48,8 +49,8 @@ TEST_P(SplineKernelTest, ExactTierIsBitExact) {
                         Point want = reference(b, comps, in[i]);
                         for (int c = 0; c < comps; ++c)
                             ASSERT_TRUE(same_value(got[i][c], want[c]))
-                                << "basis " << int(b) << " count " << count << " value "
-                                << in[i][0] << ": got " << got[i][c] << " want " << want[c];
+                                << "basis " << int(b) << " count " << count << " value " << in[i][0]
+                                << ": got " << got[i][c] << " want " << want[c];
                     }
                 }
             }
@@ -66,7 +67,8 @@ TEST_P(SplineKernelTest, FastTierWithinItsBound) {
             std::vector<Point> got = run_points(target(), k, in, comps, uint32_t(count));
             for (size_t i = 0; i < in.size(); ++i) {
                 Point want = reference(b, comps, in[i]);
-                for (int c = 0; c < comps; ++c) ASSERT_NEAR(got[i][c], want[c], 2e-5f);
+                for (int c = 0; c < comps; ++c)
+                    ASSERT_NEAR(got[i][c], want[c], 2e-5f);
             }
         }
 }

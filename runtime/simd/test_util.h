@@ -64,7 +64,8 @@ std::vector<Point> run_points(Target t, K kernel, const std::vector<Point>& poin
     for (size_t base = 0; base < points.size(); base += w) {
         for (size_t lane = 0; lane < w; ++lane) {
             const Point& p = base + lane < points.size() ? points[base + lane] : points[0];
-            for (size_t c = 0; c < in_comps; ++c) in->f[c * w + lane] = p[c];
+            for (size_t c = 0; c < in_comps; ++c)
+                in->f[c * w + lane] = p[c];
         }
         kernel(in->f, out->f, extra...);
         for (size_t lane = 0; lane < w && base + lane < points.size(); ++lane)
@@ -96,10 +97,25 @@ inline bool same_value(float a, float b) {
 // The values every kernel must take on any lane without trapping or disturbing other lanes.
 inline std::vector<float> extreme_values() {
     const float inf = std::numeric_limits<float>::infinity();
-    return {0.0f,     -0.0f,   1e7f,     -1e7f,   1e20f,   -1e20f, inf, -inf,
-            std::numeric_limits<float>::quiet_NaN(),  std::numeric_limits<float>::denorm_min(),
-            -std::numeric_limits<float>::denorm_min(), 1e-40f, -3.5f, -1e-30f, 16777217.0f,
-            -2147483904.0f, 4294967296.0f, 3.4e38f, -3.4e38f};
+    return {0.0f,
+            -0.0f,
+            1e7f,
+            -1e7f,
+            1e20f,
+            -1e20f,
+            inf,
+            -inf,
+            std::numeric_limits<float>::quiet_NaN(),
+            std::numeric_limits<float>::denorm_min(),
+            -std::numeric_limits<float>::denorm_min(),
+            1e-40f,
+            -3.5f,
+            -1e-30f,
+            16777217.0f,
+            -2147483904.0f,
+            4294967296.0f,
+            3.4e38f,
+            -3.4e38f};
 }
 
 inline std::mt19937 make_rng() {
@@ -116,7 +132,8 @@ inline std::vector<Point> sample_points(int comps, int count, float lo, float hi
     std::uniform_int_distribution<int> quarter(0, 3);
     std::vector<Point> points(size_t(count), Point(size_t(comps), 0.0f));
     for (Point& p : points)
-        for (float& c : p) c = extremes && quarter(rng) == 0 ? ex[pick(rng)] : u(rng);
+        for (float& c : p)
+            c = extremes && quarter(rng) == 0 ? ex[pick(rng)] : u(rng);
     return points;
 }
 

@@ -17,7 +17,8 @@ Matrix load_matrix(const float* in) {
 #pragma GCC unroll 4
     for (int r = 0; r < 4; ++r)
 #pragma GCC unroll 4
-        for (int c = 0; c < 4; ++c) a.m[r][c] = load_arg(in, size_t(r * 4 + c));
+        for (int c = 0; c < 4; ++c)
+            a.m[r][c] = load_arg(in, size_t(r * 4 + c));
     return a;
 }
 
@@ -32,7 +33,8 @@ template <Precision P> void transform_point_kernel(const float* in, float* out) 
     const Matrix a = load_matrix(in);
     const VF x = load_arg(in, 16), y = load_arg(in, 17), z = load_arg(in, 18);
     VF col[4];
-    for (int k = 0; k < 4; ++k) col[k] = dot3<P>(x, y, z, a.m[0][k], a.m[1][k], a.m[2][k]) + a.m[3][k];
+    for (int k = 0; k < 4; ++k)
+        col[k] = dot3<P>(x, y, z, a.m[0][k], a.m[1][k], a.m[2][k]) + a.m[3][k];
     const MF at_infinity = col[3] == hn::Zero(DF());
     const VF w = hn::IfThenElse(at_infinity, splat(1.0f), col[3]);
     if constexpr (P == Precision::Fast) {

@@ -24,7 +24,8 @@ constexpr TransformForm kForms[] = {{"transform.p.mp", &ref::transform_point<flo
 std::vector<Point> transform_points(bool extremes) {
     std::vector<Point> points = sample_points(19, 2000, -4.0f, 4.0f, extremes);
     for (size_t i = 0; i < points.size(); i += 8)
-        for (int r = 0; r < 4; ++r) points[i][size_t(r * 4 + 3)] = 0.0f;
+        for (int r = 0; r < 4; ++r)
+            points[i][size_t(r * 4 + 3)] = 0.0f;
     return points;
 }
 
@@ -32,7 +33,8 @@ std::vector<Point> transform_points(bool extremes) {
 // cofactors, bounded here by products of the 3×3 entries' magnitudes).
 float column_magnitude(const Point& a, int k, bool translate) {
     float m = 0.0f;
-    for (int r = 0; r < 3; ++r) m += std::fabs(a[size_t(16 + r)] * a[size_t(r * 4 + k)]);
+    for (int r = 0; r < 3; ++r)
+        m += std::fabs(a[size_t(16 + r)] * a[size_t(r * 4 + k)]);
     return translate ? m + std::fabs(a[size_t(12 + k)]) : m;
 }
 
@@ -41,17 +43,20 @@ float fast_bound(std::string_view callee, const Point& a, int c, float want) {
     if (callee == "ntransform.n.mn") {
         float m = 0.0f;
         for (int r = 0; r < 3; ++r)
-            for (int k = 0; k < 3; ++k) m = std::max(m, std::fabs(a[size_t(r * 4 + k)]));
+            for (int k = 0; k < 3; ++k)
+                m = std::max(m, std::fabs(a[size_t(r * 4 + k)]));
         float n = std::fabs(a[16]) + std::fabs(a[17]) + std::fabs(a[18]);
         return ulps * 2.0f * m * m * n;
     }
     if (callee == "vtransform.v.mv") return ulps * column_magnitude(a, c, false);
     float w = 0.0f;
-    for (int r = 0; r < 3; ++r) w += a[size_t(16 + r)] * a[size_t(r * 4 + 3)];
+    for (int r = 0; r < 3; ++r)
+        w += a[size_t(16 + r)] * a[size_t(r * 4 + 3)];
     w += a[15];
     if (w == 0.0f) return ulps * column_magnitude(a, c, true);
     return ulps * (column_magnitude(a, c, true) + std::fabs(want) * column_magnitude(a, 3, true)) /
-           std::fabs(w) + ulps * std::fabs(want);
+               std::fabs(w) +
+           ulps * std::fabs(want);
 }
 
 class TransformKernelTest : public TargetTest {};
@@ -72,7 +77,8 @@ TEST_P(TransformKernelTest, MatchesTheReference) {
                     for (int c = 0; c < 3; ++c) {
                         if (p == Precision::Exact) {
                             ASSERT_TRUE(same_value(got[i][c], w[c]))
-                                << f.callee << " point " << i << ": " << got[i][c] << " vs " << w[c];
+                                << f.callee << " point " << i << ": " << got[i][c] << " vs "
+                                << w[c];
                         } else if (!extremes) {
                             // Fused dot products (and one reciprocal): each column is off by
                             // a few ulps of the sum of its terms' magnitudes, and the divide
