@@ -226,9 +226,17 @@ template <typename T> ref::Mat4<float> current_to_world(const CallCtx<T>& c) {
     return ref::inverse(m);
 }
 
-// shadow: the points arrive in current space and the map's matrices start from world.
+// shadow: the points arrive in current space and the map's matrices start from world. The
+// map name "raytrace" asks the RI layer to trace occlusion (SPEC.md); a lone run has no
+// scene to trace, so it is lit.
 template <typename T> BuiltinFn<T> shadow_fn(int corners) {
     return [corners](CallCtx<T>& c) {
+        if (c.s(0) == "raytrace") {
+            warn_once(c, "shadow(\"raytrace\", …) traces the scene in the RI layer; a lone "
+                         "shader run has none and is lit (0)");
+            for (uint32_t i = 0; i < c.width(); ++i) c.result->at(0, i) = T(0);
+            return;
+        }
         Corners3<T> points(c, 1, corners);
         const ref::Mat4<float> to_world = current_to_world(c);
         for (int k = 0; k < corners; ++k)

@@ -154,6 +154,16 @@ TEST(InterpTexture, ShadowInWorldSpace) {
     }
 }
 
+TEST(InterpTexture, RaytracedShadowNeedsAScene) {
+    OiioTextureService ts;
+    Batch b = make_points({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
+    RunResult r = run("surface r() { Ci = shadow(\"raytrace\", P); }", b, &ts);
+    ASSERT_TRUE(r.errors.empty()) << r.errors[0];
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_NE(r.warnings[0].find("RI layer"), std::string::npos) << r.warnings[0];
+    for (size_t i = 0; i < 4; ++i) EXPECT_EQ(b.find("Ci")->at(0, i), 0.f);
+}
+
 TEST(InterpTexture, TextureInfo) {
     OiioTextureService ts;
     Batch b = make_points();
