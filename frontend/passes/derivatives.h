@@ -69,9 +69,6 @@ public:
 
     // ---- partials of existing values (kNoValue: 0)
     ir::ValueId partial(ir::ValueId v, Dir d) const;
-    bool has_partials(ir::ValueId v) const {
-        return partial(v, Dir::U) != ir::kNoValue || partial(v, Dir::V) != ir::kNoValue;
-    }
 
     // ---- emission (into the current position), zero-aware: kNoValue operands are 0
     ir::Builder& b() { return b_; }
@@ -82,8 +79,10 @@ public:
     ir::ValueId sub(ir::ValueId a, ir::ValueId b);
     ir::ValueId neg(ir::ValueId a);
     ir::ValueId mul(ir::ValueId a, ir::ValueId b); // 0 when either is 0
-    ir::ValueId div(ir::ValueId a, ir::ValueId b); // a / b, 0 when a is 0 (b is never 0 here)
+    ir::ValueId div(ir::ValueId a, ir::ValueId b); // a / b (x / 0 = 0 in SL); 0 when a is 0
     ir::ValueId f(float x) { return b_.constant_f(x); }
+    // A pure built-in by mangled name ("cos.f.f"); the result is f32 for an `f` return
+    // letter, else a triple, and varying when an argument is.
     ir::ValueId call(std::string_view callee, std::initializer_list<ir::ValueId> args);
     // The grid spacing du or dv (the global, added when the function lacks it).
     ir::ValueId spacing(Dir d);

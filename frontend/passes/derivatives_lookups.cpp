@@ -37,7 +37,8 @@ void Context::expand(const Inst& call, DerivCall what) {
         return;
     }
     case DerivCall::Area: {
-        ValueId a = spread(partial(x, Dir::U), Dir::U, 1), c = spread(partial(x, Dir::V), Dir::V, 1);
+        ValueId a = spread(partial(x, Dir::U), Dir::U, 1);
+        ValueId c = spread(partial(x, Dir::V), Dir::V, 1);
         ValueId area = a == kNoValue || c == kNoValue ? zero(Kind::F32)
                                                       : call_length(b_.cross(a, c));
         replace(call.result, area);

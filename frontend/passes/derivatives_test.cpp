@@ -273,7 +273,9 @@ TEST(Derivatives, AUserVariableNamedLikeAHiddenGlobalIsRenamed) {
 TEST(Derivatives, NoiseByForwardDifference) {
     // Other built-ins are differenced over the grid spacing, as a grid renderer does.
     Batch b = run_on_grid<float>(compile(R"(
-        surface t() { Ci = color(Du(noise(u * 4)), (noise((u + du) * 4) - noise(u * 4)) / du, 0); })"));
+        surface t() {
+            Ci = color(Du(noise(u * 4)), (noise((u + du) * 4) - noise(u * 4)) / du, 0);
+        })"));
     for (size_t i = 0; i < b.count(); ++i)
         EXPECT_NEAR(at(b, "Ci", i, 0), at(b, "Ci", i, 1), 1e-5);
 }
