@@ -73,6 +73,25 @@ TEST_P(SplineKernelTest, FastTierWithinItsBound) {
         }
 }
 
+// With extreme knots and values the fast tier may round differently, but gives no NaN where
+// the reference is a number.
+TEST_P(SplineKernelTest, FastTierHasNoNaNWhereTheReferenceIsFinite) {
+    for (SplineBasis b : kBases)
+        for (int comps : {1, 3}) {
+            const int count = 8;
+            SplineKernel k = find_spline_kernel(target(), b, comps == 3, Precision::Fast);
+            std::vector<Point> in = spline_points(count, comps, true);
+            std::vector<Point> got = run_points(target(), k, in, comps, uint32_t(count));
+            for (size_t i = 0; i < in.size(); ++i) {
+                Point want = reference(b, comps, in[i]);
+                for (int c = 0; c < comps; ++c)
+                    if (std::isfinite(want[c])) {
+                        ASSERT_FALSE(std::isnan(got[i][c])) << "basis " << int(b);
+                    }
+            }
+        }
+}
+
 SLJIT_INSTANTIATE_TARGETS(SplineKernelTest);
 
 } // namespace

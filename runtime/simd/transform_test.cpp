@@ -86,6 +86,8 @@ TEST_P(TransformKernelTest, MatchesTheReference) {
                             ASSERT_LE(std::fabs(got[i][c] - w[c]),
                                       fast_bound(f.callee, in[i], c, w[c]))
                                 << f.callee << " point " << i;
+                        } else if (std::isfinite(w[c])) {
+                            ASSERT_FALSE(std::isnan(got[i][c])) << f.callee << " point " << i;
                         }
                     }
                 }
