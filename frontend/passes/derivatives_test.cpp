@@ -153,6 +153,28 @@ TEST(Derivatives, ThroughAVaryingLoopAccumulation) {
     }
 }
 
+TEST(Derivatives, ThroughAVaryingBreak) {
+    // x = u·1.5^k, k the first count with x > 0.9: Du(x) = 1.5^k, k differing per point.
+    Batch b = run_on_grid<float>(compile(R"(
+        surface t() {
+            float x = u, k = 0;
+            while (k < 100) {
+                x *= 1.5;
+                k += 1;
+                if (x > 0.9) break;
+            }
+            Ci = color(Du(x), k, 0);
+        })"));
+    for (size_t i = 0; i < b.count(); ++i) {
+        float u = at(b, "u", i), x = u, scale = 1;
+        do {
+            x *= 1.5f;
+            scale *= 1.5f;
+        } while (!(x > 0.9f));
+        EXPECT_FLOAT_EQ(at(b, "Ci", i, 0), scale) << "u = " << u << ", k = " << at(b, "Ci", i, 1);
+    }
+}
+
 TEST(Derivatives, ThroughAUserFunctionWithEarlyReturn) {
     Batch b = run_on_grid<float>(compile(R"(
         float g(float a) {
