@@ -139,6 +139,29 @@ TEST(GroupLights, UniformNonspecularDropsTheHighlight) {
     EXPECT_FLOAT_EQ(shade(0), 1.0f); // + Ks · 1
 }
 
+// The classic skylight (solar(), __nondiffuse = 1) lights only plastic's highlight. At the
+// centre R = (0, 0, -1): the sky colour is halfway between ground and sky, and the highlight
+// and (without the flag) the diffuse term are each K · Cl.
+TEST(GroupLights, SkylightIsSpecularOnly) {
+    auto shade = [](float nondiffuse) {
+        Group g;
+        g.surface = tree_shader("shadeops/shaders/plastic.sl");
+        g.lights.push_back(tree_shader("tests/shaders/classic/skylight.sl",
+                                       {{"__nondiffuse", num(nondiffuse)}}));
+        Batch b = facing_grid<float>(1, 1);
+        auto errors = run_group(g, b, {});
+        EXPECT_TRUE(errors.empty()) << errors[0];
+        return var3(b, "Ci", 0);
+    };
+    const ref::Vec3<float> sky{0.375f, 0.425f, 0.575f};
+    const ref::Vec3<float> specular_only = shade(1), both = shade(0);
+    EXPECT_FLOAT_EQ(specular_only.x, 0.5f * sky.x);
+    EXPECT_FLOAT_EQ(specular_only.y, 0.5f * sky.y);
+    EXPECT_FLOAT_EQ(specular_only.z, 0.5f * sky.z);
+    EXPECT_FLOAT_EQ(both.x, sky.x);
+    EXPECT_FLOAT_EQ(both.z, sky.z);
+}
+
 // plastic's diffuse() and specular() loop over the same P: each light runs once.
 TEST(GroupLights, SecondLoopAtTheSamePositionReusesTheLights) {
     Group g;
