@@ -181,6 +181,12 @@ template <typename T> const std::map<std::string, Evaluator<T>>& evaluators() {
              auto m = a.m();
              return three(ref::transform_point(m, a.v()));
          }},
+        {"vtransform.v.mv",
+         [](R& a, C) {
+             auto m = a.m();
+             return three(ref::transform_vector(m, a.v()));
+         }},
+        {"determinant.f.m", [](R& a, C) { return one(ref::determinant(a.m())); }},
         {"ntransform.n.mn",
          [](R& a, C) {
              auto m = a.m();

@@ -3,6 +3,7 @@
 // result and that no component is NaN or infinite where the table promises a number.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -18,12 +19,13 @@ template <typename T> std::vector<double> widen(const std::vector<T>& v) {
     return std::vector<double>(v.begin(), v.end());
 }
 
+// cases.h's check_result on a float or double evaluation.
 template <typename T>
-std::string check_result(const StabilityCase& c, const std::vector<T>& got,
-                         const std::vector<T>* same_as) {
+std::string check_widened(const StabilityCase& c, const std::vector<T>& got,
+                          const std::vector<T>* same_as) {
     std::vector<double> alt;
     if (same_as) alt = widen(*same_as);
-    return stability::check_result(c, widen(got), same_as ? &alt : nullptr);
+    return check_result(c, widen(got), same_as ? &alt : nullptr);
 }
 
 std::vector<float> same_as_args(const StabilityCase& c) {
@@ -89,7 +91,7 @@ template <typename T> void check_ref(const StabilityCase& c) {
         alt = eval_ref<T>(c, same_as_args(c), error);
         ASSERT_TRUE(alt) << error;
     }
-    EXPECT_EQ(check_result<T>(c, *got, alt ? &*alt : nullptr), "") << c.why;
+    EXPECT_EQ(check_widened<T>(c, *got, alt ? &*alt : nullptr), "") << c.why;
 }
 
 TEST_P(StabilityRef, Case) {
@@ -149,7 +151,7 @@ template <typename T> void check_interp(const StabilityCase& c, const ir::Functi
         alt = run_interp<T>(fn, c, same_as_args(c), error);
         ASSERT_TRUE(alt) << error;
     }
-    EXPECT_EQ(check_result<T>(c, *got, alt ? &*alt : nullptr), "") << c.why;
+    EXPECT_EQ(check_widened<T>(c, *got, alt ? &*alt : nullptr), "") << c.why;
     // The interpreter computes what runtime/ref defines: the same bits.
     auto want = eval_ref<T>(c, c.args, error);
     ASSERT_TRUE(want) << error;
