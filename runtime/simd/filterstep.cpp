@@ -36,12 +36,28 @@ template <Precision P> VF catmull_rom_step(VF s) {
     return clamp(f, hn::Zero(DF()), splat(1.0f));
 }
 
+// erf for the fast tier: Abramowitz & Stegun 7.1.26 (Handbook of Mathematical Functions,
+// after Hastings), erf(x) = 1 - (a1·t + … + a5·t^5)·exp(-x²), t = 1/(1 + p·x) for x ≥ 0, odd
+// in x, absolute error below 1.5e-7; SLEEF's erf is several times slower on AVX2.
+VF erf_abramowitz_stegun(VF x) {
+    const VF ax = hn::Abs(x);
+    const VF t = splat(1.0f) / hn::MulAdd(splat(0.3275911f), ax, splat(1.0f));
+    VF poly = hn::MulAdd(splat(1.061405429f), t, splat(-1.453152027f));
+    poly = hn::MulAdd(poly, t, splat(1.421413741f));
+    poly = hn::MulAdd(poly, t, splat(-0.284496736f));
+    poly = hn::MulAdd(poly, t, splat(0.254829592f));
+    const VF e = hn::NegMulAdd(poly * t, sleef::exp_u10(hn::Neg(ax * ax)), splat(1.0f));
+    return hn::CopySign(e, x);
+}
+
 // F = 1/2 + erf(√2·v) / (2·erf(√2)) inside the support, exactly 0 and 1 outside.
-VF gaussian_step(VF s) {
+template <Precision P> VF gaussian_step(VF s) {
     VF v = splat(2.0f) * s;
     constexpr double kSqrt2 = 1.4142135623730950488;
     constexpr double kHalfInvErfSqrt2 = 0.5 / 0.95449973610364158560; // 1 / (2·erf(√2))
-    VF r = splat(0.5f) + sleef::erf_u10(splat(float(kSqrt2)) * v) * splat(float(kHalfInvErfSqrt2));
+    const VF x = splat(float(kSqrt2)) * v;
+    const VF erf = P == Precision::Fast ? erf_abramowitz_stegun(x) : sleef::erf_u10(x);
+    VF r = splat(0.5f) + erf * splat(float(kHalfInvErfSqrt2));
     r = hn::IfThenElse(v >= splat(1.0f), splat(1.0f), r);
     return hn::IfThenElse(v <= splat(-1.0f), hn::Zero(DF()), r);
 }
@@ -58,7 +74,7 @@ template <StepFilter F, Precision P> VF filterstep_centered(VF edge, VF c, VF w)
     else if constexpr (F == StepFilter::kCatmullRom)
         r = catmull_rom_step<P>(s);
     else
-        r = gaussian_step(s);
+        r = gaussian_step<P>(s);
     VF step = hn::IfThenElseZero(hn::Not(c < edge), splat(1.0f));
     return hn::IfThenElse(wide, r, step);
 }

@@ -13,9 +13,10 @@ constexpr StepFilter kFilters[] = {StepFilter::kBox, StepFilter::kTriangle, Step
 
 // Bound against the float reference: bit-exact, except the Gaussian (SLEEF's and glibc's erf
 // are each within 1 ULP: 2 ULP of erf, times 1/(2·erf(√2)) ≈ 0.52, plus the final rounding)
-// and the fast Catmull-Rom (two fused steps): 3e-7 absolute.
+// and the fast Catmull-Rom (two fused steps): 3e-7 absolute. The fast Gaussian's erf is
+// Abramowitz & Stegun's 1.5e-7 formula, ≈ 0.8e-7 after the scale, plus float rounding: 4e-7.
 float bound(StepFilter f, Precision p) {
-    if (f == StepFilter::kGaussian) return 3e-7f;
+    if (f == StepFilter::kGaussian) return p == Precision::Fast ? 4e-7f : 3e-7f;
     if (f == StepFilter::kCatmullRom && p == Precision::Fast) return 3e-7f;
     return 0.0f;
 }
