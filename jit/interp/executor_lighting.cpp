@@ -4,6 +4,8 @@
 
 #include "jit/interp/light_geometry.h"
 
+#include <algorithm>
+
 namespace sljit::interp {
 
 using ir::Inst;
@@ -32,6 +34,7 @@ template <typename T> void Executor<T>::exec_illuminance(const Inst& inst) {
 
     LaneMask entering = run_mask(inst);
     std::vector<uint8_t> region = entering ? *entering : std::vector<uint8_t>(lanes_, 1);
+    if (std::none_of(region.begin(), region.end(), [](uint8_t on) { return on != 0; })) return;
     const std::vector<const LightSample<T>*> samples = group->lights(view(), position, category, region);
 
     auto varying_v3 = [&](const char* name) -> Value<T>* {
