@@ -8,6 +8,7 @@
 #include "jit/interp/shader_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -62,6 +63,7 @@ float load_f(const uint8_t* p) {
 struct GlobalInput {
     size_t slot;
     const Batch::Variable* var;
+    bool one_if_missing; // Cs and Os default to (1, 1, 1)
 };
 
 std::vector<GlobalInput> global_inputs(const ShaderProgram& p, const Batch& batch) {
@@ -69,7 +71,7 @@ std::vector<GlobalInput> global_inputs(const ShaderProgram& p, const Batch& batc
     for (size_t s = 0; s < p.fn.slots.size(); ++s) {
         const ir::Slot& slot = p.fn.slots[s];
         if (slot.kind == SlotKind::Global && numeric(slot.type.kind) && !slot.type.is_array())
-            in.push_back({s, batch.find(slot.name)});
+            in.push_back({s, batch.find(slot.name), slot.name == "Cs" || slot.name == "Os"});
     }
     return in;
 }
@@ -82,16 +84,17 @@ void read_globals(const ShaderProgram& p, const std::vector<GlobalInput>& inputs
     for (const GlobalInput& in : inputs) {
         const ir::Slot& slot = p.fn.slots[in.slot];
         const SlotStorage& st = p.layout.slots[in.slot];
-        const auto* var = in.var;
         for (int c = 0; c < st.comps; ++c) {
             uint8_t* at = frame + st.offset + c * w * 4;
-            for (int i = 0; i < w; ++i) {
-                float x = 0.0f;
-                if (!var) x = slot.name == "Cs" || slot.name == "Os" ? 1.0f : 0.0f;
-                else if (!slot.type.varying) x = batch.count() ? var->at(c, 0) : 0.0f;
-                else if (uint32_t(i) < count) x = var->at(c, start + uint32_t(i));
-                store_f(at + i * 4, x);
+            if (in.var && slot.type.varying) {
+                std::memcpy(at, &in.var->data[size_t(c) * batch.count() + start], size_t(count) * 4);
+                continue; // the tail lanes stay 0 from the frame's clearing
             }
+            float x = 0.0f;
+            if (!in.var) x = in.one_if_missing ? 1.0f : 0.0f;
+            else if (batch.count()) x = in.var->at(c, 0);
+            if (x == 0.0f && !std::signbit(x)) continue; // the frame was cleared
+            for (int i = 0; i < w; ++i) store_f(at + i * 4, x);
         }
     }
 }

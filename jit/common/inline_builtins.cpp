@@ -103,6 +103,9 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
         set_vecs(inst, {r[0], r[1], r[2]});
         return true;
     };
+    // A shader runs alone, a group of one without lights (call_fallback.cpp GroupOfOne): the
+    // sum of the ambient lights is black. Light groups will replace this with their lights.
+    if (name == "__ambientlights.c.") return three({m.k(0), m.k(0), m.k(0)});
     if (name == "abs.f.f") return one(ops_.unary(UnaryOp::Abs, f(0)));
     if (name == "floor.f.f") return one(ops_.unary(UnaryOp::Floor, f(0)));
     if (name == "ceil.f.f") return one(ops_.unary(UnaryOp::Ceil, f(0)));
