@@ -12,6 +12,7 @@ target_compile_definitions(sljit_unit_tests PRIVATE SLJIT_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(sljit_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(filetests)
+add_subdirectory(randgen)
 add_subdirectory(golden)
 add_subdirectory(stability)
 if(SLJIT_BUILD_FUZZ)

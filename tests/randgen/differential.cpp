@@ -1,0 +1,324 @@
+// Runs one program on every backend and compares: float interpreter against double (with
+// ill-conditioned lanes found by perturbing the inputs), each JIT target against the float
+// interpreter, and optionally the unoptimized IR against the optimized.
+#include "tests/randgen/differential.h"
+
+#include "frontend/ir/verifier.h"
+#include "frontend/passes/passes.h"
+#include "frontend/pipeline.h"
+#include "jit/interp/interpreter.h"
+#include "tools/backends.h"
+#include "tools/grid.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace sljit::randgen {
+
+namespace {
+
+constexpr size_t kMaxMessages = 4; // per comparison: enough to see the pattern
+// A quantity that is pure rounding noise (the dot product of two vectors orthogonal by
+// construction) flips its sign at random under each perturbation: six runs miss such a
+// lane with probability 1/64. Amplitudes alternate 1e-6 and 1e-5 relative (8 and 80 float
+// ulps), the second for comparisons near a threshold after long chains of roundings.
+constexpr uint64_t kPerturbedRuns = 6;
+const std::set<std::string> kPerturbed = {"s", "t", "u", "v", "P", "N", "Ng", "I", "Cs", "Os",
+                                          "dPdu", "dPdv"};
+
+// A row-major RenderMan matrix (row vectors, translation in row 3): `scale` times the
+// rotation by `angle` about the unit axis, then moved by `move`. The generator's bounds
+// assume scale ≤ 1.25 and moves ≤ 1 (gen_expr.cpp, gen_calls.cpp).
+std::array<float, 16> space(std::array<double, 3> axis, double angle, double scale,
+                            std::array<double, 3> move) {
+    double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    double x = axis[0] / len, y = axis[1] / len, z = axis[2] / len;
+    double c = std::cos(angle), s = std::sin(angle), k = 1 - c;
+    // Rodrigues' rotation matrix, transposed for row vectors.
+    double r[3][3] = {{c + x * x * k, x * y * k + z * s, x * z * k - y * s},
+                      {y * x * k - z * s, c + y * y * k, y * z * k + x * s},
+                      {z * x * k + y * s, z * y * k - x * s, c + z * z * k}};
+    std::array<float, 16> m{};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m[size_t(i * 4 + j)] = float(scale * r[i][j]);
+    for (int j = 0; j < 3; ++j) m[size_t(12 + j)] = float(move[size_t(j)]);
+    m[15] = 1;
+    return m;
+}
+
+interp::RunOptions run_options(const ir::Function& fn, size_t count, uint32_t seed) {
+    interp::RunOptions o;
+    o.seed = seed;
+    o.spaces["object"] = space({0, 0, 1}, 0.5, 1.2, {0.3, -0.2, 0.5});
+    o.spaces["world"] = space({1, 0, 0}, 1.1, 0.9, {-0.5, 0.25, 1});
+    o.spaces["shader"] = space({1, 1, 0}, 0.3, 1.1, {0.1, 0.4, -0.3});
+    // Varying input parameters get a value per point, so they really vary.
+    for (size_t k = 0; k < fn.slots.size(); ++k) {
+        const ir::Slot& s = fn.slots[k];
+        if (s.kind != ir::SlotKind::Param || s.output || !s.type.varying || s.type.is_array()) continue;
+        int comps = ir::component_count(s.type.kind);
+        if (s.type.kind != ir::Kind::F32 && s.type.kind != ir::Kind::V3) continue;
+        std::vector<float> values(size_t(comps) * count);
+        for (int c = 0; c < comps; ++c)
+            for (size_t i = 0; i < count; ++i)
+                values[size_t(c) * count + i] = float(0.8 * std::sin(0.37 * double(i) + double(c + k)));
+        o.params[s.name] = interp::ParamValue(std::move(values));
+    }
+    return o;
+}
+
+// The standard grid, with N, Ng, Cs and Os varied per point too.
+Batch make_inputs(const DiffOptions& options) {
+    Batch b = cli::make_grid<float>({options.grid_width, options.grid_height});
+    auto& N = *b.find("N");
+    auto& Ng = *b.find("Ng");
+    auto& Cs = *b.find("Cs");
+    auto& Os = *b.find("Os");
+    for (size_t i = 0; i < b.count(); ++i) {
+        double d = double(i);
+        double n[3] = {0.4 * std::sin(1.3 * d), 0.3 * std::cos(0.7 * d), -1};
+        double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (int c = 0; c < 3; ++c) N.at(c, i) = Ng.at(c, i) = float(n[c] / len);
+        Cs.at(0, i) = float(0.5 + 0.5 * std::sin(d));
+        Cs.at(1, i) = float(0.5 + 0.4 * std::cos(2 * d));
+        Cs.at(2, i) = 0.8f;
+        for (int c = 0; c < 3; ++c) Os.at(c, i) = float(1 - 0.3 * std::fmod(0.13 * d * (c + 1), 1.0));
+    }
+    return b;
+}
+
+BatchD to_double(const Batch& b) {
+    BatchD d(b.count());
+    for (const auto& [name, var] : b) {
+        auto& v = d.add(name, var.components);
+        for (size_t k = 0; k < var.data.size(); ++k) v.data[k] = double(var.data[k]);
+    }
+    return d;
+}
+
+// Moves the varying geometric inputs by up to `amplitude` relative: float rounding of what
+// is computed from them is what may flip a comparison. Uniform inputs (ncomps, time, E) and
+// per-grid constants (du, dv, alpha) are exact in both precisions and so are left alone.
+BatchD perturbed(const BatchD& b, uint64_t salt, double amplitude) {
+    BatchD p = b;
+    for (auto& [name, var] : p) {
+        if (!kPerturbed.count(name)) continue;
+        for (int c = 0; c < var.components; ++c)
+            for (size_t i = 0; i < p.count(); ++i) {
+                // One factor per (point, component) whatever the variable, so inputs that
+                // are equal (s and u, t and v, I and P) stay equal, as they are in float.
+                uint64_t h = (salt * 0x9E3779B97F4A7C15ull) ^ (uint64_t(i) << 8) ^ uint64_t(c);
+                h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+                h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+                h ^= h >> 31;
+                double r = double(h >> 11) * 0x1.0p-53 * 2 - 1;
+                var.at(c, i) *= 1 + amplitude * r;
+            }
+    }
+    return p;
+}
+
+double scaled_error(double a, double ref) {
+    return std::abs(a - ref) / (1 + std::abs(ref));
+}
+
+std::string where(const std::string& var, int c, size_t i, int comps) {
+    return var + (comps > 1 ? "[" + std::to_string(c) + "]" : "") + " at point " + std::to_string(i);
+}
+
+std::string number(double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.9g", x);
+    return buf;
+}
+
+// Callees whose JIT versions may use approximations (SLEEF's ≤ 1-ulp transcendental
+// functions) and so may differ from the interpreter in the last bits; every other
+// operation must agree exactly. Prefixes of mangled names (shadeops builtin table).
+bool uses_approximations(const ir::Function& fn) {
+    static const std::set<std::string> kApprox = {
+        "sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "pow", "rotate",
+        "filterstep", "specular", "phong", "ctransform", "inversesqrt", "random",
+    };
+    bool found = false;
+    ir::walk(fn, [&](const ir::Inst& inst) {
+        if (ir::is_call(inst.op) && kApprox.count(inst.name.substr(0, inst.name.find('.'))))
+            found = true;
+    });
+    return found;
+}
+
+// Ill-conditioned lanes: those whose double outputs move by more than `tol` under a
+// perturbation of the inputs.
+std::vector<bool> ill_conditioned(const BatchD& base, const std::vector<BatchD>& moved, double tol,
+                                  std::vector<std::string>& examples) {
+    std::vector<bool> ill(base.count(), false);
+    for (const BatchD& m : moved)
+        for (const auto& [name, var] : base) {
+            const auto* mv = m.find(name);
+            if (!mv || mv->components != var.components) continue;
+            for (int c = 0; c < var.components; ++c)
+                for (size_t i = 0; i < base.count(); ++i) {
+                    double a = mv->at(c, i), b = var.at(c, i);
+                    if (scaled_error(a, b) <= tol) continue;
+                    if (!ill[i] && examples.size() < kMaxMessages)
+                        examples.push_back(where(name, c, i, var.components) + ": " + number(b) +
+                                           ", moved " + number(a));
+                    ill[i] = true;
+                }
+        }
+    return ill;
+}
+
+void compare_float_double(const Batch& f, const BatchD& d, const std::vector<bool>& ill, double tol,
+                          DiffResult& r) {
+    size_t messages = 0;
+    for (const auto& [name, var] : f) {
+        const auto* dv = d.find(name);
+        if (!dv || dv->components != var.components) {
+            r.problems.push_back("the double run has no " + name);
+            continue;
+        }
+        for (int c = 0; c < var.components; ++c)
+            for (size_t i = 0; i < f.count(); ++i) {
+                double a = var.at(c, i), b = dv->at(c, i);
+                bool finite = std::isfinite(a) && std::isfinite(b);
+                if (finite && ill[i]) continue;
+                double e = finite ? scaled_error(a, b) : INFINITY;
+                if (e <= tol) {
+                    r.max_float_error = std::max(r.max_float_error, e);
+                    continue;
+                }
+                if (messages++ < kMaxMessages)
+                    r.problems.push_back("float vs double: " + where(name, c, i, var.components) +
+                                         ": float " + number(a) + ", double " + number(b));
+            }
+    }
+}
+
+// `got` against `want` (the float interpreter): bit for bit (−0 = +0, NaN = NaN) when
+// `exact`, else within `tol` on well-conditioned lanes.
+void compare_float_float(const std::string& what, const Batch& got, const Batch& want, bool exact,
+                         const std::vector<bool>& ill, double tol, DiffResult& r, double* max_error) {
+    size_t messages = 0;
+    for (const auto& [name, var] : want) {
+        const auto* gv = got.find(name);
+        if (!gv || gv->components != var.components) {
+            r.problems.push_back(what + ": no output " + name);
+            continue;
+        }
+        for (int c = 0; c < var.components; ++c)
+            for (size_t i = 0; i < want.count(); ++i) {
+                float a = gv->at(c, i), b = var.at(c, i);
+                if (a == b || (std::isnan(a) && std::isnan(b))) continue;
+                double e = scaled_error(a, b);
+                if (!exact && (ill[i] || e <= tol)) {
+                    if (max_error && !ill[i]) *max_error = std::max(*max_error, e);
+                    continue;
+                }
+                if (messages++ < kMaxMessages)
+                    r.problems.push_back(what + ": " + where(name, c, i, var.components) + ": got " +
+                                         number(a) + ", interpreter " + number(b));
+            }
+    }
+}
+
+void add_errors(const std::string& what, const std::vector<std::string>& errors, DiffResult& r) {
+    for (const std::string& e : errors) r.problems.push_back(what + ": " + e);
+}
+
+void compare_jits(const ir::Function& fn, const Batch& inputs, const Batch& reference,
+                  const interp::RunOptions& ro, const std::vector<bool>& ill,
+                  const DiffOptions& options, DiffResult& r) {
+    bool exact = !uses_approximations(fn);
+    for (const std::string& name : cli::backend_names()) {
+        if (name.rfind("interp", 0) == 0) continue;
+        std::string why;
+        if (!cli::backend_available(name, why)) {
+            r.jit_skipped.push_back(name + ": " + why);
+            continue;
+        }
+        std::vector<std::string> errors;
+        auto shader = cli::compile_for_backend(name, fn, errors);
+        if (!shader) {
+            std::string joined;
+            for (const std::string& e : errors) joined += (joined.empty() ? "" : "; ") + e;
+            r.jit_skipped.push_back(name + ": " + joined);
+            continue;
+        }
+        Batch b = inputs;
+        std::vector<std::string> run_errors = shader->run(b, ro);
+        add_errors(name + " run", run_errors, r);
+        if (!run_errors.empty()) continue;
+        r.jit_run.push_back(name);
+        compare_float_float(name, b, reference, exact, ill, options.jit_tolerance, r, &r.max_jit_error);
+    }
+}
+
+} // namespace
+
+DiffResult run_differential(const std::string& source, const DiffOptions& options) {
+    DiffResult r;
+    CompileOptions co;
+    co.verify = true; // an IR verifier failure after any pass is an internal compiler error
+    auto c = compile_source("randgen.sl", source, co);
+    if (!c->ok() || c->module.functions.empty()) {
+        r.problems.push_back("does not compile:\n" + c->diags.render(true));
+        return r;
+    }
+    r.compiled = true;
+    const ir::Function& fn = c->module.functions[0];
+    Batch inputs = make_inputs(options);
+    r.lanes = inputs.count();
+    interp::RunOptions ro = run_options(fn, inputs.count(), options.random_seed);
+    std::vector<std::string> warnings;
+    ro.warnings = &warnings;
+
+    Batch f = inputs;
+    add_errors("float interpreter", interp::run(fn, f, ro), r);
+    BatchD d = to_double(inputs);
+    add_errors("double interpreter", interp::run(fn, d, ro), r);
+    std::vector<BatchD> moved;
+    for (uint64_t salt = 1; salt <= kPerturbedRuns && r.problems.empty(); ++salt) {
+        moved.push_back(perturbed(to_double(inputs), salt, salt % 2 ? 1e-6 : 1e-5));
+        add_errors("perturbed double interpreter", interp::run(fn, moved.back(), ro), r);
+    }
+    if (!r.problems.empty()) return r;
+
+    std::vector<bool> ill = ill_conditioned(d, moved, options.float_tolerance, r.ill_examples);
+    for (bool b : ill) r.ill_conditioned += b;
+    // Most lanes chaotic: the program computes rounding noise (say the sign of a dot product
+    // of vectors orthogonal by construction) and the few lanes the perturbations happened not
+    // to flip prove nothing either, so the whole program is left out of float vs double.
+    if (2 * r.ill_conditioned > r.lanes) {
+        ill.assign(ill.size(), true);
+        r.ill_conditioned = r.lanes;
+    }
+    compare_float_double(f, d, ill, options.float_tolerance, r);
+
+    if (options.compare_unoptimized) {
+        CompileOptions plain = co;
+        plain.optimize = false;
+        auto u = compile_source("randgen.sl", source, plain);
+        if (!u->ok() || u->module.functions.empty()) {
+            r.problems.push_back("does not compile without optimization:\n" + u->diags.render(true));
+        } else {
+            // Only what the interpreter needs: uniformity, then the mask pass.
+            ir::Function& plain_fn = u->module.functions[0];
+            passes::run_uniformity(plain_fn);
+            passes::run_mask(plain_fn);
+            for (const std::string& e : ir::verify(plain_fn))
+                r.problems.push_back("unoptimized IR after mask: " + e);
+            Batch ub = inputs;
+            std::vector<std::string> errs = interp::run(plain_fn, ub, ro);
+            add_errors("unoptimized float interpreter", errs, r);
+            if (errs.empty()) compare_float_float("unoptimized", ub, f, true, ill, 0, r, nullptr);
+        }
+    }
+    if (options.run_jit) compare_jits(fn, inputs, f, ro, ill, options, r);
+    return r;
+}
+
+} // namespace sljit::randgen
