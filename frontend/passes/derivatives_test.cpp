@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 namespace sljit::passes {
@@ -329,6 +330,64 @@ TEST(Derivatives, MathBuiltinsAgreeWithForwardDifferences) {
             double want = (moved.find("f")->at(0, i) - b.find("f")->at(0, i)) / h;
             double got = b.find("d")->at(0, i);
             EXPECT_NEAR(got, want, 1e-4 * (1 + std::abs(want))) << e << " at point " << i;
+        }
+    }
+}
+
+// A random smooth expression over u and v (bounded: exp and pow see bounded arguments).
+std::string random_smooth(std::mt19937& rng, int depth) {
+    std::uniform_int_distribution<int> pick(0, depth <= 0 ? 2 : 11);
+    std::uniform_int_distribution<int> digit(1, 9);
+    auto sub = [&] { return random_smooth(rng, depth - 1); };
+    switch (pick(rng)) {
+    case 0: return "u";
+    case 1: return "v";
+    case 2: return "0." + std::to_string(digit(rng));
+    case 3: return "(" + sub() + " + " + sub() + ")";
+    case 4: return "(" + sub() + " - " + sub() + ")";
+    case 5: return "(" + sub() + " * " + sub() + ")";
+    case 6: return "(" + sub() + " / (1.5 + sin(" + sub() + ")))";
+    case 7: return "sin(" + sub() + ")";
+    case 8: return "exp(cos(" + sub() + "))";
+    case 9: return "sqrt(1 + " + sub() + " * " + sub() + ")";
+    case 10: return "mix(" + sub() + ", " + sub() + ", " + sub() + ")";
+    default: return "pow(1.5 + sin(" + sub() + "), cos(" + sub() + "))";
+    }
+}
+
+TEST(Derivatives, RandomSmoothProgramsAgreeWithDifferences) {
+    // 100 random programs (an expression, a varying if choosing between two more, a loop
+    // accumulating a fourth): Du and Dv against forward differences in double precision.
+    std::mt19937 rng(1234);
+    for (int n = 0; n < 100; ++n) {
+        std::string a = random_smooth(rng, 3), b = random_smooth(rng, 3),
+                    c = random_smooth(rng, 3), d = random_smooth(rng, 2);
+        std::string src = "surface t(output varying float du_ = 0, dv_ = 0, f = 0) {\n"
+                          "  float x = " + a + ", y;\n"
+                          "  if (x > 0.537) y = " + b + "; else y = " + c + ";\n"
+                          "  uniform float i; float acc = 0;\n"
+                          "  for (i = 0; i < 3; i += 1) acc += y * " + d + " / (i + 1);\n"
+                          "  f = x + acc; du_ = Du(f); dv_ = Dv(f);\n}\n";
+        ir::Function fn = compile(src);
+        BatchD base = run_on_grid<double>(fn);
+        constexpr double h = 1e-7;
+        for (int dir = 0; dir < 2; ++dir) {
+            BatchD moved = grid<double>();
+            for (size_t i = 0; i < moved.count(); ++i) {
+                moved.find(dir == 0 ? "u" : "v")->at(0, i) += h;
+                moved.find(dir == 0 ? "s" : "t")->at(0, i) += h;
+                moved.find("P")->at(dir, i) += dir == 0 ? 2 * h : -2 * h;
+            }
+            moved = run_on_grid<double>(fn, std::move(moved));
+            size_t mismatches = 0;
+            for (size_t i = 0; i < base.count(); ++i) {
+                double want = (moved.find("f")->at(0, i) - base.find("f")->at(0, i)) / h;
+                double got = base.find(dir == 0 ? "du_" : "dv_")->at(0, i);
+                mismatches += std::abs(got - want) > 1e-4 * (1 + std::abs(want));
+            }
+            // No grid point lies within h of the if's threshold (0.537) in these programs;
+            // one that did would difference across the jump.
+            EXPECT_EQ(mismatches, 0u) << src;
         }
     }
 }
