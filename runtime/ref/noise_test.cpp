@@ -84,6 +84,51 @@ TYPED_TEST(RefNoise, RangeAndMean) {
     }
 }
 
+// Every component of every triple form of noise and pnoise (the forms above check one
+// component each) stays in [0, 1] with mean 0.5. With 20000 points spread over ±1000 (distinct
+// cells almost always) and a per-point standard deviation below 0.15 (noise.cpp), the mean's
+// standard error is about 0.001; 0.01 is ten of those.
+TYPED_TEST(RefNoise, EveryComponentOfEveryTripleFormInRangeWithMeanHalf) {
+    using T = TypeParam;
+    using V = Vec3<T>;
+    using F = std::function<V(T, T, T, T)>;
+    const std::pair<const char*, F> forms[] = {
+        {"noise 1-D", [](T x, T, T, T) { return noise_vec3(x); }},
+        {"noise 2-D", [](T x, T y, T, T) { return noise_vec3(x, y); }},
+        {"noise 3-D",
+         [](T x, T y, T z, T) {
+             return noise_vec3(V{x, y, z});
+         }},
+        {"noise 4-D",
+         [](T x, T y, T z, T w) {
+             return noise_vec3(V{x, y, z}, w);
+         }},
+        {"pnoise 1-D", [](T x, T, T, T) { return pnoise_vec3(x, T(5)); }},
+        {"pnoise 2-D", [](T x, T y, T, T) { return pnoise_vec3(x, y, T(3), T(8)); }},
+        {"pnoise 3-D",
+         [](T x, T y, T z, T) {
+             return pnoise_vec3(V{x, y, z}, V{T(2), T(6), T(4)});
+         }},
+        {"pnoise 4-D",
+         [](T x, T y, T z, T w) {
+             return pnoise_vec3(V{x, y, z}, w, V{T(7), T(3), T(5)}, T(2));
+         }},
+    };
+    auto rng = make_rng();
+    std::uniform_real_distribution<double> coord(-1000.0, 1000.0);
+    const int n = 20000;
+    for (const auto& [name, f] : forms) {
+        double sum[3] = {};
+        for (int i = 0; i < n; ++i) {
+            V v = f(T(coord(rng)), T(coord(rng)), T(coord(rng)), T(coord(rng)));
+            for (T c : {v.x, v.y, v.z}) ASSERT_TRUE(c >= T(0) && c <= T(1)) << name << " " << c;
+            sum[0] += v.x, sum[1] += v.y, sum[2] += v.z;
+        }
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(sum[k] / n, 0.5, 0.01) << name << " component " << k;
+    }
+}
+
 TYPED_TEST(RefNoise, ExactlyHalfOnTheIntegerLattice) {
     using T = TypeParam;
     const T ints[] = {T(0), T(1), T(-1), T(7), T(-13), T(1000), T(-65536), T(1e7), T(-1e7)};

@@ -41,8 +41,7 @@ template <typename T> std::vector<PnoiseForm<T>> pnoise_forms() {
          }},
         {"float 4-D", 4,
          [](C x, C p) {
-             return same3(
-                 pnoise(Vec3<T>{x[0], x[1], x[2]}, x[3], Vec3<T>{p[0], p[1], p[2]}, p[3]));
+             return same3(pnoise(Vec3<T>{x[0], x[1], x[2]}, x[3], Vec3<T>{p[0], p[1], p[2]}, p[3]));
          }},
         {"triple 1-D", 1, [](C x, C p) { return pnoise_vec3(x[0], p[0]); }},
         {"triple 2-D", 2, [](C x, C p) { return pnoise_vec3(x[0], x[1], p[0], p[1]); }},
@@ -112,8 +111,8 @@ TYPED_TEST(RefPnoise, ShorterShiftsDoNotRepeat) {
                     y[d] += T(shift);
                     differs = !(form.eval(x, periods) == form.eval(y, periods));
                 }
-                EXPECT_TRUE(differs) << form.name << ": dimension " << d << " repeats after "
-                                     << shift;
+                EXPECT_TRUE(differs)
+                    << form.name << ": dimension " << d << " repeats after " << shift;
             }
 }
 

@@ -34,7 +34,8 @@ constexpr double kMaxCorrelation = 0.035;
 template <typename T>
 std::vector<double> stream(const std::function<T(uint32_t)>& draw, int n = kSamples) {
     std::vector<double> out(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) out[size_t(i)] = double(draw(uint32_t(i)));
+    for (int i = 0; i < n; ++i)
+        out[size_t(i)] = double(draw(uint32_t(i)));
     return out;
 }
 
@@ -49,7 +50,8 @@ TYPED_TEST(RefRandom, RangeAndResolution) {
                     T k = r * T(16777216);
                     ASSERT_TRUE(r >= T(0) && r < T(1) && k == std::floor(k)) << r;
                     Vec3<T> v = random_vec3<T>(seed, point, site, count);
-                    for (T c : {v.x, v.y, v.z}) ASSERT_TRUE(c >= T(0) && c < T(1));
+                    for (T c : {v.x, v.y, v.z})
+                        ASSERT_TRUE(c >= T(0) && c < T(1));
                 }
 }
 
@@ -58,8 +60,10 @@ TYPED_TEST(RefRandom, RangeAndResolution) {
 TYPED_TEST(RefRandom, DeterministicForAKey) {
     using T = TypeParam;
     std::vector<T> forward, backward(1000);
-    for (uint32_t i = 0; i < 1000; ++i) forward.push_back(random_value<T>(42, i, 5, i % 4));
-    for (uint32_t i = 1000; i-- > 0;) backward[i] = random_value<T>(42, i, 5, i % 4);
+    for (uint32_t i = 0; i < 1000; ++i)
+        forward.push_back(random_value<T>(42, i, 5, i % 4));
+    for (uint32_t i = 1000; i-- > 0;)
+        backward[i] = random_value<T>(42, i, 5, i % 4);
     EXPECT_EQ(forward, backward);
     for (uint32_t i = 0; i < 1000; ++i) {
         ASSERT_EQ(double(forward[i]), double(random_value<float>(42, i, 5, i % 4)));
@@ -113,7 +117,8 @@ TYPED_TEST(RefRandom, UniformAloneAndPairwise) {
     }
     auto chi2 = [&](const std::vector<int>& bins) {
         double expect = double(n) / 64, sum = 0;
-        for (int b : bins) sum += (b - expect) * (b - expect) / expect;
+        for (int b : bins)
+            sum += (b - expect) * (b - expect) / expect;
         return sum;
     };
     EXPECT_LT(chi2(line), 120.0);

@@ -265,7 +265,8 @@ TYPED_TEST(RefTransform, NormalsStayPerpendicularThroughTwoSpaces) {
                  scale_matrix(Vec3<T>{T(0.5), T(4), T(2)}));
     for (int i = 0; i < 200; ++i) {
         Vec3<T> a{T(u(rng)), T(u(rng)), T(u(rng))}, b{T(u(rng)), T(u(rng)), T(u(rng))};
-        Vec3<T> n = transform_normal(world_to_camera, transform_normal(object_to_world, cross(a, b)));
+        Vec3<T> n =
+            transform_normal(world_to_camera, transform_normal(object_to_world, cross(a, b)));
         Vec3<T> ta = transform_vector(world_to_camera, transform_vector(object_to_world, a));
         Vec3<T> tb = transform_vector(world_to_camera, transform_vector(object_to_world, b));
         // Relative to the lengths involved: the scales reach 12, so products reach ~1e3.

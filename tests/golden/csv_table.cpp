@@ -45,7 +45,8 @@ std::string row_label(const CsvTable& t, std::size_t r) {
 
 std::string join(const std::vector<std::string>& names) {
     std::string s;
-    for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+    for (const std::string& n : names)
+        s += (s.empty() ? "" : ",") + n;
     return s;
 }
 
@@ -56,7 +57,8 @@ bool parse_csv(const std::string& text, CsvTable& out, std::string& error) {
     std::size_t line_no = 0, pos = 0;
     while (pos < text.size()) {
         std::size_t eol = text.find('\n', pos);
-        std::string line = text.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
+        std::string line =
+            text.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
         pos = eol == std::string::npos ? text.size() : eol + 1;
         ++line_no;
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -74,7 +76,8 @@ bool parse_csv(const std::string& text, CsvTable& out, std::string& error) {
         std::vector<double> row(fields.size());
         for (std::size_t i = 0; i < fields.size(); ++i)
             if (!parse_number(fields[i], row[i])) {
-                error = "line " + std::to_string(line_no) + ": \"" + fields[i] + "\" is not a number";
+                error =
+                    "line " + std::to_string(line_no) + ": \"" + fields[i] + "\" is not a number";
                 return false;
             }
         out.rows.push_back(std::move(row));

@@ -29,10 +29,10 @@ struct Tolerance {
 bool values_match(double got, double want, Tolerance tol);
 
 struct Comparison {
-    bool same_shape = true;    // same columns, same number of rows
+    bool same_shape = true;     // same columns, same number of rows
     std::size_t mismatches = 0; // values outside the tolerance
-    double worst = 0;          // max |got − want| / max(|want|, 1) over finite pairs
-    std::string report;        // what differs (shape, then up to `max_listed` values)
+    double worst = 0;           // max |got − want| / max(|want|, 1) over finite pairs
+    std::string report;         // what differs (shape, then up to `max_listed` values)
     bool ok() const { return same_shape && mismatches == 0; }
 };
 

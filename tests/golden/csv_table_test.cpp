@@ -80,7 +80,8 @@ TEST(GoldenCsv, ShapeDifferencesFail) {
 
 TEST(GoldenCsv, LongReportsAreCut) {
     std::string a = "v\n", b = "v\n";
-    for (int i = 0; i < 30; ++i) a += "0\n", b += "1\n";
+    for (int i = 0; i < 30; ++i)
+        a += "0\n", b += "1\n";
     Comparison c = compare_tables(parse_ok(a), parse_ok(b), {0}, 5);
     EXPECT_EQ(c.mismatches, 30u);
     EXPECT_NE(c.report.find("and 25 more"), std::string::npos) << c.report;

@@ -28,8 +28,8 @@ struct Args {
     std::vector<std::string> command;
 };
 
-const char* kUsage =
-    "usage: golden_check --ref REF.csv --out OUT.csv --tol REL [--may-bless] -- SLJIT run ARGS...\n";
+const char* kUsage = "usage: golden_check --ref REF.csv --out OUT.csv --tol REL [--may-bless] -- "
+                     "SLJIT run ARGS...\n";
 
 bool parse_args(int argc, char** argv, Args& a) {
     int i = 1;
@@ -37,13 +37,19 @@ bool parse_args(int argc, char** argv, Args& a) {
         std::string arg = argv[i];
         if (arg == "--") break;
         bool has_value = i + 1 < argc;
-        if (arg == "--ref" && has_value) a.ref = argv[++i];
-        else if (arg == "--out" && has_value) a.out = argv[++i];
-        else if (arg == "--tol" && has_value) a.tol = std::strtod(argv[++i], nullptr);
-        else if (arg == "--may-bless") a.may_bless = true;
-        else return false;
+        if (arg == "--ref" && has_value)
+            a.ref = argv[++i];
+        else if (arg == "--out" && has_value)
+            a.out = argv[++i];
+        else if (arg == "--tol" && has_value)
+            a.tol = std::strtod(argv[++i], nullptr);
+        else if (arg == "--may-bless")
+            a.may_bless = true;
+        else
+            return false;
     }
-    for (++i; i < argc; ++i) a.command.push_back(argv[i]);
+    for (++i; i < argc; ++i)
+        a.command.push_back(argv[i]);
     return !a.ref.empty() && !a.out.empty() && a.tol >= 0 && !a.command.empty();
 }
 
@@ -60,7 +66,8 @@ bool read_file(const std::string& path, std::string& text) {
 // diagnostics go to our stderr, where ctest shows them.
 int run_command(const std::vector<std::string>& command) {
     std::vector<char*> argv;
-    for (const std::string& s : command) argv.push_back(const_cast<char*>(s.c_str()));
+    for (const std::string& s : command)
+        argv.push_back(const_cast<char*>(s.c_str()));
     argv.push_back(nullptr);
     pid_t pid = fork();
     if (pid < 0) return -1;
@@ -77,7 +84,8 @@ int run_command(const std::vector<std::string>& command) {
 
 std::string shell_line(const std::vector<std::string>& command) {
     std::string s;
-    for (const std::string& w : command) s += (s.empty() ? "" : " ") + w;
+    for (const std::string& w : command)
+        s += (s.empty() ? "" : " ") + w;
     return s;
 }
 

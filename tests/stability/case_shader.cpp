@@ -9,14 +9,22 @@ namespace {
 
 const char* type_word(char letter) {
     switch (letter) {
-    case 'f': return "float";
-    case 'p': return "point";
-    case 'v': return "vector";
-    case 'n': return "normal";
-    case 'c': return "color";
-    case 'm': return "matrix";
-    case 's': return "string";
-    default: return nullptr;
+    case 'f':
+        return "float";
+    case 'p':
+        return "point";
+    case 'v':
+        return "vector";
+    case 'n':
+        return "normal";
+    case 'c':
+        return "color";
+    case 'm':
+        return "matrix";
+    case 's':
+        return "string";
+    default:
+        return nullptr;
     }
 }
 
@@ -45,10 +53,14 @@ std::string quoted(const char* s) {
 
 int value_count(char type_letter) {
     switch (type_letter) {
-    case 'f': return 1;
-    case 'm': return 16;
-    case 's': return 0;
-    default: return 3;
+    case 'f':
+        return 1;
+    case 'm':
+        return 16;
+    case 's':
+        return 0;
+    default:
+        return 3;
     }
 }
 
@@ -100,7 +112,8 @@ bool parse_case_signature(const std::string& builtin, CaseSignature& out, std::s
 std::string expanded_arguments(const StabilityCase& c, const CaseSignature& sig) {
     std::string letters = sig.arguments;
     size_t used = 0;
-    for (char a : letters) used += size_t(value_count(a));
+    for (char a : letters)
+        used += size_t(value_count(a));
     if (sig.variadic && !letters.empty() && value_count(letters.back()) > 0)
         while (used < c.args.size()) {
             letters += letters.back();
@@ -128,8 +141,8 @@ std::string shader_source(const StabilityCase& c, bool varying_args) {
         call_args += a;
     }
     for (const NamedArg& p : c.params)
-        call_args += ", " + quoted(p.name) + ", " +
-                     (p.text ? quoted(p.text) : float_literal(p.number));
+        call_args +=
+            ", " + quoted(p.name) + ", " + (p.text ? quoted(p.text) : float_literal(p.number));
     std::string call = sig.sl_name + "(" + call_args + ")";
     if (sig.is_operator) call = "(a0 " + sig.sl_name + " a1)";
     // SL has no inverse(): RI 3.2 spells a matrix inverse 1 / m, which lowers to inverse.m.m.
@@ -139,8 +152,8 @@ std::string shader_source(const StabilityCase& c, bool varying_args) {
            " result = 0)\n{\n    result = " + call + ";\n}\n";
 }
 
-std::vector<std::pair<std::string, std::vector<float>>> param_values(const StabilityCase& c,
-                                                                     const std::vector<float>& args) {
+std::vector<std::pair<std::string, std::vector<float>>>
+param_values(const StabilityCase& c, const std::vector<float>& args) {
     std::vector<std::pair<std::string, std::vector<float>>> out;
     CaseSignature sig;
     std::string error;
@@ -151,7 +164,8 @@ std::vector<std::pair<std::string, std::vector<float>>> param_values(const Stabi
         size_t n = size_t(value_count(letters[k]));
         if (n == 0) continue;
         std::vector<float> v;
-        for (size_t i = 0; i < n && at < args.size(); ++i) v.push_back(args[at++]);
+        for (size_t i = 0; i < n && at < args.size(); ++i)
+            v.push_back(args[at++]);
         out.emplace_back("a" + std::to_string(k), std::move(v));
     }
     return out;

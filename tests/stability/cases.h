@@ -24,7 +24,7 @@ struct NamedArg {
 };
 
 struct StabilityCase {
-    const char* name;    // unique identifier, used as the test name: "pow_zero_zero"
+    const char* name; // unique identifier, used as the test name: "pow_zero_zero"
     // The callee as the IR names it (frontend mangling: name.result.arguments, see
     // frontend/check/symbols.cpp), e.g. "normalize.v.v", "spline.f.sfffff_". An SL operator
     // is named after its IR opcode with an "ir." prefix: "ir.fdiv.f.ff" is a / b.
@@ -51,7 +51,7 @@ std::string check_result(const StabilityCase& c, const std::vector<double>& got,
 // argument (f float, p point, v vector, n normal, c color, m matrix, s string); a variadic
 // tail ('_') repeats the last argument letter as often as the case supplies values.
 struct CaseSignature {
-    std::string sl_name;   // "normalize"; for "ir." operators the SL operator ("/")
+    std::string sl_name; // "normalize"; for "ir." operators the SL operator ("/")
     bool is_operator = false;
     char result = 'f';
     std::string arguments; // "ff", "sfffff" (as spelled, before any repetition)
@@ -74,7 +74,7 @@ std::string expanded_arguments(const StabilityCase& c, const CaseSignature& sig)
 std::string shader_source(const StabilityCase& c, bool varying_args);
 
 // The parameter values for a run: a_k → the numbers of argument k (in `args` order).
-std::vector<std::pair<std::string, std::vector<float>>> param_values(const StabilityCase& c,
-                                                                     const std::vector<float>& args);
+std::vector<std::pair<std::string, std::vector<float>>>
+param_values(const StabilityCase& c, const std::vector<float>& args);
 
 } // namespace sljit::stability

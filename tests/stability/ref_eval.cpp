@@ -39,17 +39,20 @@ template <typename T> struct ArgReader {
     Mat4<T> m() {
         Mat4<T> r;
         for (auto& row : r.m)
-            for (T& e : row) e = f();
+            for (T& e : row)
+                e = f();
         return r;
     }
     std::vector<T> rest() {
         std::vector<T> out;
-        while (at < values.size()) out.push_back(f());
+        while (at < values.size())
+            out.push_back(f());
         return out;
     }
     std::vector<Vec3<T>> rest_vec() {
         std::vector<Vec3<T>> out;
-        while (at + 3 <= values.size()) out.push_back(v());
+        while (at + 3 <= values.size())
+            out.push_back(v());
         return out;
     }
 };
@@ -63,7 +66,8 @@ template <typename T> std::vector<T> three(const Vec3<T>& v) {
 template <typename T> std::vector<T> sixteen(const Mat4<T>& m) {
     std::vector<T> out;
     for (const auto& row : m.m)
-        for (T e : row) out.push_back(e);
+        for (T e : row)
+            out.push_back(e);
     return out;
 }
 
@@ -98,15 +102,39 @@ template <typename T> const std::map<std::string, Evaluator<T>>& evaluators() {
     using C = const StabilityCase&;
     static const std::map<std::string, Evaluator<T>> table = {
         {"noise.f.f", [](R& a, C) { return one(ref::noise(a.f())); }},
-        {"noise.f.ff", [](R& a, C) { T x = a.f(); return one(ref::noise(x, a.f())); }},
+        {"noise.f.ff",
+         [](R& a, C) {
+             T x = a.f();
+             return one(ref::noise(x, a.f()));
+         }},
         {"noise.f.p", [](R& a, C) { return one(ref::noise(a.v())); }},
-        {"noise.f.pf", [](R& a, C) { auto p = a.v(); return one(ref::noise(p, a.f())); }},
+        {"noise.f.pf",
+         [](R& a, C) {
+             auto p = a.v();
+             return one(ref::noise(p, a.f()));
+         }},
         {"noise.c.p", [](R& a, C) { return three(ref::noise_vec3(a.v())); }},
-        {"noise.v.pf", [](R& a, C) { auto p = a.v(); return three(ref::noise_vec3(p, a.f())); }},
-        {"pnoise.f.ff", [](R& a, C) { T x = a.f(); return one(ref::pnoise(x, a.f())); }},
-        {"pnoise.f.pp", [](R& a, C) { auto p = a.v(); return one(ref::pnoise(p, a.v())); }},
+        {"noise.v.pf",
+         [](R& a, C) {
+             auto p = a.v();
+             return three(ref::noise_vec3(p, a.f()));
+         }},
+        {"pnoise.f.ff",
+         [](R& a, C) {
+             T x = a.f();
+             return one(ref::pnoise(x, a.f()));
+         }},
+        {"pnoise.f.pp",
+         [](R& a, C) {
+             auto p = a.v();
+             return one(ref::pnoise(p, a.v()));
+         }},
         {"cellnoise.f.f", [](R& a, C) { return one(ref::cellnoise(a.f())); }},
-        {"cellnoise.f.ff", [](R& a, C) { T x = a.f(); return one(ref::cellnoise(x, a.f())); }},
+        {"cellnoise.f.ff",
+         [](R& a, C) {
+             T x = a.f();
+             return one(ref::cellnoise(x, a.f()));
+         }},
         {"cellnoise.c.p", [](R& a, C) { return three(ref::cellnoise_vec3(a.v())); }},
         {"normalize.v.v", [](R& a, C) { return three(ref::normalize(a.v())); }},
         {"normalize.n.n", [](R& a, C) { return three(ref::normalize(a.v())); }},
@@ -114,19 +142,39 @@ template <typename T> const std::map<std::string, Evaluator<T>>& evaluators() {
         {"inversesqrt.f.f", [](R& a, C) { return one(ref::safe_inversesqrt(a.f())); }},
         {"sqrt.f.f", [](R& a, C) { return one(ref::safe_sqrt(a.f())); }},
         {"log.f.f", [](R& a, C) { return one(ref::safe_log(a.f())); }},
-        {"log.f.ff", [](R& a, C) { T x = a.f(); return one(ref::safe_log(x, a.f())); }},
-        {"pow.f.ff", [](R& a, C) { T x = a.f(); return one(ref::safe_pow(x, a.f())); }},
+        {"log.f.ff",
+         [](R& a, C) {
+             T x = a.f();
+             return one(ref::safe_log(x, a.f()));
+         }},
+        {"pow.f.ff",
+         [](R& a, C) {
+             T x = a.f();
+             return one(ref::safe_pow(x, a.f()));
+         }},
         {"acos.f.f", [](R& a, C) { return one(ref::safe_acos(a.f())); }},
         {"asin.f.f", [](R& a, C) { return one(ref::safe_asin(a.f())); }},
-        {"atan.f.ff", [](R& a, C) { T y = a.f(); return one(ref::safe_atan2(y, a.f())); }},
-        {"ir.fdiv.f.ff", [](R& a, C) { T x = a.f(); return one(ref::safe_div(x, a.f())); }},
+        {"atan.f.ff",
+         [](R& a, C) {
+             T y = a.f();
+             return one(ref::safe_atan2(y, a.f()));
+         }},
+        {"ir.fdiv.f.ff",
+         [](R& a, C) {
+             T x = a.f();
+             return one(ref::safe_div(x, a.f()));
+         }},
         {"ir.fdiv.v.vv",
          [](R& a, C) {
              Vec3<T> x = a.v(), y = a.v();
              return three(Vec3<T>{ref::safe_div(x.x, y.x), ref::safe_div(x.y, y.y),
                                   ref::safe_div(x.z, y.z)});
          }},
-        {"mod.f.ff", [](R& a, C) { T x = a.f(); return one(ref::safe_mod(x, a.f())); }},
+        {"mod.f.ff",
+         [](R& a, C) {
+             T x = a.f();
+             return one(ref::safe_mod(x, a.f()));
+         }},
         {"clamp.f.fff",
          [](R& a, C) {
              T x = a.f(), lo = a.f();
@@ -225,8 +273,7 @@ std::optional<std::vector<T>> eval_ref(const StabilityCase& c, const std::vector
 
 template std::optional<std::vector<float>> eval_ref<float>(const StabilityCase&,
                                                            const std::vector<float>&, std::string&);
-template std::optional<std::vector<double>> eval_ref<double>(const StabilityCase&,
-                                                             const std::vector<float>&,
-                                                             std::string&);
+template std::optional<std::vector<double>>
+eval_ref<double>(const StabilityCase&, const std::vector<float>&, std::string&);
 
 } // namespace sljit::stability

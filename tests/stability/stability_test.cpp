@@ -48,7 +48,8 @@ TEST(StabilityTable, WellFormed) {
         std::string error;
         ASSERT_TRUE(parse_case_signature(c.builtin, sig, error)) << error;
         size_t values = 0;
-        for (char a : expanded_arguments(c, sig)) values += size_t(value_count(a));
+        for (char a : expanded_arguments(c, sig))
+            values += size_t(value_count(a));
         EXPECT_EQ(values, c.args.size()) << "arguments do not fill the signature";
         if (c.expect == Expect::kInRange) {
             EXPECT_EQ(c.expected.size(), 2u);
@@ -62,14 +63,22 @@ TEST(StabilityTable, WellFormed) {
 }
 
 TEST(StabilityTable, ShaderSourceSpellsTheCall) {
-    StabilityCase c{"t", "filterstep.f.fff_p", {0, 1, 2}, {}, {{"filter", "box", 0}, {"width", nullptr, 2}},
-                    Expect::kInRange, {0, 1}, 0, "test"};
+    StabilityCase c{"t",
+                    "filterstep.f.fff_p",
+                    {0, 1, 2},
+                    {},
+                    {{"filter", "box", 0}, {"width", nullptr, 2}},
+                    Expect::kInRange,
+                    {0, 1},
+                    0,
+                    "test"};
     std::string src = shader_source(c, true);
     EXPECT_NE(src.find("varying float a0 = 0;"), std::string::npos) << src;
     EXPECT_NE(src.find("result = filterstep(a0, a1, a2, \"filter\", \"box\", \"width\", 2);"),
               std::string::npos)
         << src;
-    StabilityCase div{"d", "ir.fdiv.v.vv", {1, 2, 3, 4, 5, 6}, {}, {}, Expect::kInRange, {0, 1}, 0, "x"};
+    StabilityCase div{"d", "ir.fdiv.v.vv", {1, 2, 3, 4, 5, 6}, {}, {}, Expect::kInRange, {0, 1}, 0,
+                      "x"};
     src = shader_source(div, false);
     EXPECT_NE(src.find("uniform vector a1 = 0;"), std::string::npos) << src;
     EXPECT_NE(src.find("output varying vector result = 0"), std::string::npos) << src;
@@ -118,7 +127,8 @@ std::optional<std::vector<T>> run_interp(const ir::Function& fn, const Stability
     BasicBatch<T> batch(kPoints);
     batch.add("P", 3);
     interp::RunOptions opts;
-    for (auto& [name, numbers] : param_values(c, args)) opts.params[name] = numbers;
+    for (auto& [name, numbers] : param_values(c, args))
+        opts.params[name] = numbers;
     std::vector<std::string> errors = interp::run(fn, batch, opts);
     if (!errors.empty()) {
         error = errors[0];
@@ -170,7 +180,8 @@ TEST_P(StabilityInterp, Case) {
         const std::string source = shader_source(c, varying);
         auto compiled = compile_source("stability.sl", source, CompileOptions{});
         ASSERT_TRUE(compiled->ok() && !compiled->module.functions.empty())
-            << compiled->diags.render(false) << "\n" << source;
+            << compiled->diags.render(false) << "\n"
+            << source;
         const ir::Function& fn = compiled->module.functions[0];
         {
             SCOPED_TRACE("float interpreter");
