@@ -74,6 +74,9 @@ ValueId Lowering::lower_builtin(const Expr& e, const Overload& o) {
     };
     std::vector<WriteBack> write_backs;
     bool writes = false;
+    // A message (surface("x", v), lightsource(…)) may bring a per-point value: into a
+    // variable declared varying it must stay varying, whatever the call's arguments are.
+    bool varying_message_target = false;
     size_t np = sig.params.size();
     size_t i = 0;
     for (; i < np && i < e.args.size(); ++i) {
@@ -83,7 +86,9 @@ ValueId Lowering::lower_builtin(const Expr& e, const Overload& o) {
             writes = true;
             if (a.kind == ExprKind::Ident && a.symbol) {
                 args.push_back(ir::CallArg::slot_out(slot_of(*a.symbol)));
+                varying_message_target |= a.symbol->detail == Detail::Varying;
             } else {
+                varying_message_target = true; // the temporary is varying
                 ir::SlotId temp = b_.local("out", ir_type(a.type, true));
                 b_.store(temp, lower_expr(a));
                 args.push_back(ir::CallArg::slot_out(temp));
@@ -120,7 +125,8 @@ ValueId Lowering::lower_builtin(const Expr& e, const Overload& o) {
         args.push_back(lower_expr_as(*e.args[0]->args[1], Type(BaseType::Float)));
     }
     // The builder makes the result varying when an argument is; these vary by themselves.
-    bool varying_result = o.flags & (kVaryingResult | kReadsGlobals | kTexture | kNeedsLights);
+    bool varying_result = (o.flags & (kVaryingResult | kReadsGlobals | kTexture | kNeedsLights)) ||
+                          ((o.flags & kMessage) && varying_message_target);
     ir::Type type = ir_type(sig.return_type, varying_result);
     // random() must give a new value at each call: it is a side effect, like printf, and
     // so is any call that writes through an output argument.

@@ -15,9 +15,9 @@ surface message_passing() {
 //|     %0 = load v.v3 $P
 //|     store $Po, %0
 //|     %1 = const u.str "oldP"
-//|     %2 = call.se u.f32 @displacement.f.sa(%1, out $Po)
+//|     %2 = call.se v.f32 @displacement.f.sa(%1, out $Po) varying
 //|     %3 = const u.f32 0
-//|     %4 = fcmp.eq u.b %2, %3
+//|     %4 = fcmp.eq v.b %2, %3
 //|     if %4 {
 //|         %5 = const u.str "object"
 //|         %6 = load v.v3 $P
