@@ -54,6 +54,16 @@ function(sljit_golden NAME SHADER)
     set_tests_properties(golden64/${NAME} PROPERTIES DEPENDS golden/${NAME})
 endfunction()
 
+# The comparer's failure path end to end: matte's run against constant's table must be
+# reported with the first differing row, column and both values (golden_check exits 1).
+add_test(NAME golden_check/reports_differences
+         COMMAND golden_check --ref ${CMAKE_CURRENT_SOURCE_DIR}/ref/constant.csv
+                 --out ${SLJIT_GOLDEN_OUT}/reports_differences.csv --tol ${SLJIT_GOLDEN_FLOAT_TOL}
+                 -- $<TARGET_FILE:sljit> run ${PROJECT_SOURCE_DIR}/shadeops/shaders/matte.sl
+                 --grid ${SLJIT_GOLDEN_GRID} --vars Ci,Oi)
+set_tests_properties(golden_check/reports_differences PROPERTIES PASS_REGULAR_EXPRESSION
+    "273 value\\(s\\) outside the tolerance.*row 1 \\(x=0, y=0\\) Ci\\[0\\]: got 0, want 1")
+
 set(STD shadeops/shaders)
 set(SEED tests/shaders/seed)
 set(CLASSIC tests/shaders/classic)
