@@ -43,11 +43,21 @@ ValueId Context::forward_difference(const Inst& call, std::span<const ValueId> a
     if (h == kNoValue) return kNoValue;
     Inst moved = call;
     bool any = false;
+    ValueId h_matrix = kNoValue; // h in every element, for moving a matrix argument
     for (size_t k = 0; k < moved.ops.size() && k < arg_partials.size(); ++k) {
         ValueId p = arg_partials[k];
         Kind ak = kind_of(moved.ops[k]);
-        if (p == kNoValue || (ak != Kind::F32 && ak != Kind::V3)) continue;
-        moved.ops[k] = b_.fadd(moved.ops[k], b_.fmul(p, h));
+        if (p == kNoValue || (ak != Kind::F32 && ak != Kind::V3 && ak != Kind::M44)) continue;
+        if (ak == Kind::M44) {
+            // No splat to m44: insert h sixteen times (a rare case: a varying matrix).
+            if (h_matrix == kNoValue) {
+                h_matrix = zero(Kind::M44);
+                for (int e = 0; e < 16; ++e) h_matrix = b_.op(Opcode::MInsert, {h_matrix, h}, e);
+            }
+            moved.ops[k] = b_.fadd(moved.ops[k], b_.fmul(p, h_matrix));
+        } else {
+            moved.ops[k] = b_.fadd(moved.ops[k], b_.fmul(p, h));
+        }
         any = true;
     }
     if (!any) return kNoValue;

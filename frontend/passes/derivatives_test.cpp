@@ -293,14 +293,20 @@ TEST(Derivatives, AUserVariableNamedLikeAHiddenGlobalIsRenamed) {
     for (size_t i = 0; i < b.count(); ++i) EXPECT_EQ(at(b, "Ci", i), 2.5f);
 }
 
-TEST(Derivatives, NoiseByForwardDifference) {
-    // Other built-ins are differenced over the grid spacing, as a grid renderer does.
+TEST(Derivatives, OtherBuiltinsByForwardDifference) {
+    // Other built-ins are differenced over the grid spacing, as a grid renderer does; a
+    // matrix argument moves along its own partial too.
     Batch b = run_on_grid<float>(compile(R"(
-        surface t() {
+        surface t(output varying float m = 0, m_diff = 0) {
             Ci = color(Du(noise(u * 4)), (noise((u + du) * 4) - noise(u * 4)) / du, 0);
+            m = Du(determinant(matrix(1 + u) * 2));
+            m_diff = (determinant(matrix(1 + u + du) * 2) - determinant(matrix(1 + u) * 2)) / du;
         })"));
-    for (size_t i = 0; i < b.count(); ++i)
+    for (size_t i = 0; i < b.count(); ++i) {
         EXPECT_NEAR(at(b, "Ci", i, 0), at(b, "Ci", i, 1), 1e-5);
+        EXPECT_NEAR(at(b, "m", i), at(b, "m_diff", i), 1e-3 * std::abs(at(b, "m_diff", i)));
+        EXPECT_GT(at(b, "m", i), 0);
+    }
 }
 
 TEST(Derivatives, MathBuiltinsAgreeWithForwardDifferences) {
