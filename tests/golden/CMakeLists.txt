@@ -24,7 +24,7 @@ set(SLJIT_GOLDEN_FLOAT_TOL 4.8e-7)
 # The double interpreter against the float golden: the float run rounds at every operation
 # (2^-24 relative each), so the two differ by float rounding carried through the shader. On
 # values of order 1 with no steep step that is a few 1e-7 (measured, README.md: at most
-# 3.3e-7, spotlight); 2e-6 (about 17 float ulps of 1) is six times that, still far below the
+# 4.1e-7, noise_forms); 2e-6 (about 17 float ulps of 1) is five times that, far below the
 # size of a real mistake (a wrong constant or a swapped operand moves values by 1e-3 or more).
 # Shaders that amplify rounding say so beside their case with a larger bound.
 set(SLJIT_GOLDEN_DOUBLE_TOL 2e-6)
@@ -138,6 +138,7 @@ endforeach()
 sljit_golden(spotlight_on_plastic ${STD}/plastic.sl ARGS ${SURFACE_VARS}
              --light ${PROJECT_SOURCE_DIR}/${STD}/spotlight.sl:from=0,0,0,to=0.2,0.1,1,coneangle=0.4)
 # Displacement on its own (P, N) and under a surface; an atmosphere after a lit surface.
+# dented: fractal noise like lit_granite above, measured 2.7e-6.
 sljit_golden(dented ${CLASSIC}/dented.sl DOUBLE_TOL 1e-5 ARGS --vars P,N)
 sljit_golden(dented_under_plastic ${STD}/plastic.sl ARGS ${SURFACE_VARS} ${LIGHTS}
              --displacement ${PROJECT_SOURCE_DIR}/${CLASSIC}/dented.sl)
