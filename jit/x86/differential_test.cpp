@@ -43,9 +43,11 @@ CompileOptions options_for(const fs::path& file) {
     return opts;
 }
 
+// One test per folder and target (a test per file would be 600 processes under ctest).
 struct Case {
     Target target;
-    std::string file;
+    std::string folder;
+    std::vector<std::string> files;
 };
 
 class DifferentialTest : public ::testing::TestWithParam<Case> {};
@@ -53,33 +55,39 @@ class DifferentialTest : public ::testing::TestWithParam<Case> {};
 TEST_P(DifferentialTest, MatchesInterpreter) {
     const Case& c = GetParam();
     if (!cpu_has(c.target)) GTEST_SKIP() << "this CPU has no " << target_name(c.target);
-    const fs::path path = fs::path(SLJIT_SOURCE_DIR) / c.file;
-    auto compiled = compile_file(path.string(), options_for(path));
-    if (!compiled->ok()) GTEST_SKIP() << "does not compile (an error test)";
     int ran = 0;
-    for (const ir::Function& fn : compiled->module.functions) {
-        if (!interp::missing_builtins(fn).empty()) continue; // the interpreter cannot run it either
-        for (cli::GridSize size : {cli::GridSize{13, 7}, cli::GridSize{1, 1}, cli::GridSize{16, 3}}) {
-            Batch grid = cli::make_grid<float>(size);
-            interp::RunOptions opts;
-            opts.seed = 7;
-            EXPECT_EQ(differential(fn, c.target, grid, opts, 0), "")
-                << "@" << fn.name << " on " << size.width << "x" << size.height;
-            ++ran;
+    for (const std::string& file : c.files) {
+        const fs::path path = fs::path(SLJIT_SOURCE_DIR) / file;
+        auto compiled = compile_file(path.string(), options_for(path));
+        if (!compiled->ok()) continue; // an error test: nothing to run
+        for (const ir::Function& fn : compiled->module.functions) {
+            if (!interp::missing_builtins(fn).empty()) continue; // the interpreter cannot run it either
+            for (cli::GridSize size : {cli::GridSize{13, 7}, cli::GridSize{1, 1}, cli::GridSize{16, 3}}) {
+                Batch grid = cli::make_grid<float>(size);
+                interp::RunOptions opts;
+                opts.seed = 7;
+                EXPECT_EQ(differential(fn, c.target, grid, opts, 0), "")
+                    << file << " @" << fn.name << " on " << size.width << "x" << size.height;
+                ++ran;
+            }
         }
     }
-    if (ran == 0) GTEST_SKIP() << "no shader the interpreter can run";
+    if (ran == 0) GTEST_SKIP() << "no shader of this folder compiles and runs";
 }
 
 std::vector<Case> cases() {
     std::vector<Case> out;
     for (Target t : kTargets)
-        for (const std::string& f : shader_files()) out.push_back({t, f});
+        for (const std::string& f : shader_files()) {
+            const std::string folder = fs::path(f).parent_path().string();
+            if (out.empty() || out.back().target != t || out.back().folder != folder) out.push_back({t, folder, {}});
+            out.back().files.push_back(f);
+        }
     return out;
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
-    std::string n = std::string(target_name(info.param.target)) + "_" + info.param.file;
+    std::string n = std::string(target_name(info.param.target)) + "_" + info.param.folder;
     for (char& ch : n)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
     return n;

@@ -106,14 +106,20 @@ jit::Mask X86Ops::load_mask(int32_t offset) {
 }
 
 void X86Ops::store_mask(int32_t offset, jit::Mask m) {
-    if (!avx512_) return cc_.vmovups(frame(offset), vmask(m)), void();
+    if (!avx512_) {
+        cc_.vmovups(frame(offset), vmask(m));
+        return;
+    }
     Vec v = new_vec();
     cc_.vpmovm2d(v, kmask(m));
     cc_.vmovups(frame(offset), v);
 }
 
 void X86Ops::store_mask_masked(int32_t offset, jit::Mask v, jit::Mask m) {
-    if (!avx512_) return cc_.vmaskmovps(frame(offset), vmask(m), vmask(v)), void();
+    if (!avx512_) {
+        cc_.vmaskmovps(frame(offset), vmask(m), vmask(v));
+        return;
+    }
     Vec bits = new_vec();
     cc_.vpmovm2d(bits, kmask(v));
     cc_.k(kmask(m)).vmovups(frame(offset), bits);
