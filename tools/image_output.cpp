@@ -19,7 +19,8 @@ std::vector<std::string> image_channel_names(const std::string& name, int compon
     if (components == 1) return {name};
     if (components == 3) return {name + ".R", name + ".G", name + ".B"};
     std::vector<std::string> names;
-    for (int c = 0; c < components; ++c) names.push_back(name + "." + std::to_string(c));
+    for (int c = 0; c < components; ++c)
+        names.push_back(name + "." + std::to_string(c));
     return names;
 }
 
@@ -49,13 +50,19 @@ bool oiio_write_image(const BasicBatch<T>& batch, GridSize grid,
             return false;
         }
         sources.push_back(v);
-        for (std::string& c : image_channel_names(name, v->components)) channel_names.push_back(c);
+        for (std::string& c : image_channel_names(name, v->components))
+            channel_names.push_back(c);
     }
     if (channel_names.empty()) {
         error = "no variables to write to " + path;
         return false;
     }
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+    // A name without an extension is written as OpenEXR.
+    const size_t slash = path.rfind('/');
+    const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+    const bool has_extension = base.find('.', 1) != std::string::npos;
+    std::unique_ptr<OIIO::ImageOutput> out =
+        OIIO::ImageOutput::create(has_extension ? path : std::string("openexr"));
     if (!out) {
         (void)OIIO::geterror();
         error = "cannot write " + path + ": no image format for that file name (try .exr)";
@@ -70,7 +77,8 @@ bool oiio_write_image(const BasicBatch<T>& batch, GridSize grid,
     pixels.reserve(grid.width * grid.height * size_t(nchannels));
     for (size_t i = 0; i < grid.width * grid.height; ++i)
         for (const auto* v : sources)
-            for (int c = 0; c < v->components; ++c) pixels.push_back(float(v->at(c, i)));
+            for (int c = 0; c < v->components; ++c)
+                pixels.push_back(float(v->at(c, i)));
     const std::string tmp = temporary_beside(path);
     bool ok = out->open(tmp, spec) && out->write_image(OIIO::TypeFloat, pixels.data());
     ok = out->close() && ok;

@@ -1,6 +1,7 @@
-// `sljit run -o FILE`: the grid's variables as one image (any format OpenImageIO writes; EXR
-// is the reference), written through a temporary file so a failure never leaves a partial
-// image or destroys an existing one. A build without OIIO reports that it cannot.
+// `sljit run -o FILE`: the grid's variables as one image (any format OpenImageIO writes, by
+// extension; OpenEXR when FILE has none), written through a temporary file so a failure
+// never leaves a partial image or destroys an existing one. A build without OIIO reports
+// that it cannot.
 #pragma once
 
 #include "tools/grid.h"

@@ -5,7 +5,9 @@
 
 namespace sljit::cli {
 
-std::unique_ptr<TextureService> make_texture_service() { return nullptr; }
+std::unique_ptr<TextureService> make_texture_service() {
+    return nullptr;
+}
 
 template <typename T>
 bool write_image(const BasicBatch<T>&, GridSize, const std::vector<std::string>&,
@@ -14,8 +16,8 @@ bool write_image(const BasicBatch<T>&, GridSize, const std::vector<std::string>&
     return false;
 }
 
-template bool write_image<float>(const BasicBatch<float>&, GridSize, const std::vector<std::string>&,
-                                 const std::string&, std::string&);
+template bool write_image<float>(const BasicBatch<float>&, GridSize,
+                                 const std::vector<std::string>&, const std::string&, std::string&);
 template bool write_image<double>(const BasicBatch<double>&, GridSize,
                                   const std::vector<std::string>&, const std::string&,
                                   std::string&);

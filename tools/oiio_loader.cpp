@@ -59,7 +59,8 @@ const Loaded& load_once() {
 void fill(const LaneSet& lanes, int channels, float value, float* const* out) {
     for (size_t i = 0; i < lanes.count; ++i)
         if (lanes.on(i))
-            for (int c = 0; c < channels; ++c) out[c][i] = value;
+            for (int c = 0; c < channels; ++c)
+                out[c][i] = value;
 }
 
 // Loads the module at the first lookup. When it cannot, every lookup gives its fill value
@@ -72,10 +73,11 @@ public:
         fill(lanes, channels, o.fill, out);
         return unavailable();
     }
-    LookupStatus environment(const std::string& name, const TextureOptions& o,
-                             const LaneSet& lanes, const VectorQuad& dirs, int channels,
+    LookupStatus environment(const std::string& name, const TextureOptions& o, const LaneSet& lanes,
+                             const VectorQuad& dirs, int channels,
                              float* const* out) const override {
-        if (const TextureService* s = get()) return s->environment(name, o, lanes, dirs, channels, out);
+        if (const TextureService* s = get())
+            return s->environment(name, o, lanes, dirs, channels, out);
         fill(lanes, channels, o.fill, out);
         return unavailable();
     }
@@ -138,8 +140,8 @@ bool write_image(const BasicBatch<T>& batch, GridSize grid, const std::vector<st
         return plugin->write_image_double(batch, grid, vars, path, error);
 }
 
-template bool write_image<float>(const BasicBatch<float>&, GridSize, const std::vector<std::string>&,
-                                 const std::string&, std::string&);
+template bool write_image<float>(const BasicBatch<float>&, GridSize,
+                                 const std::vector<std::string>&, const std::string&, std::string&);
 template bool write_image<double>(const BasicBatch<double>&, GridSize,
                                   const std::vector<std::string>&, const std::string&,
                                   std::string&);

@@ -11,7 +11,8 @@ std::unique_ptr<sljit::TextureService> make_oiio_texture_service() {
 
 } // namespace
 
-extern "C" __attribute__((visibility("default"))) const sljit::cli::OiioPlugin* sljit_oiio_plugin() {
+extern "C" __attribute__((visibility("default"))) const sljit::cli::OiioPlugin*
+sljit_oiio_plugin() {
     static const sljit::cli::OiioPlugin plugin = {make_oiio_texture_service,
                                                   sljit::cli::oiio_write_image<float>,
                                                   sljit::cli::oiio_write_image<double>};

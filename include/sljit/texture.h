@@ -23,13 +23,13 @@ enum class TextureFilter : uint8_t { Gaussian, Box, Closest };
 // blur is added to the filter width in texture coordinates (1 blurs the whole map); width
 // multiplies the footprint.
 struct TextureOptions {
-    int first_channel = 0;     // "name[k]": the first channel looked up
+    int first_channel = 0; // "name[k]": the first channel looked up
     float sblur = 0.f, tblur = 0.f;
     float swidth = 1.f, twidth = 1.f;
-    int samples = 0;           // 0: the default (shadow: 16; texture/environment: OIIO's 32
-                               // as the maximum anisotropy, which `samples` otherwise sets)
-    float fill = 0.f;          // channels the file lacks, and every channel of a failed lookup
-    float bias = 0.f;          // shadow: a point is occluded when its depth − bias > map depth
+    int samples = 0;  // 0: the default (shadow: 16; texture/environment: OIIO's 32
+                      // as the maximum anisotropy, which `samples` otherwise sets)
+    float fill = 0.f; // channels the file lacks, and every channel of a failed lookup
+    float bias = 0.f; // shadow: a point is occluded when its depth − bias > map depth
     TextureFilter filter = TextureFilter::Gaussian;
 };
 

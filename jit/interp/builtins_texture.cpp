@@ -24,30 +24,61 @@ template <typename T> void warn_once(const CallCtx<T>& c, const std::string& w) 
         c.warn(w);
 }
 
-// Applies one numeric parameter; false when the name is not a lookup parameter. Counts
-// (samples, firstchannel) truncate toward zero; negative ones are 0.
+// The numeric lookup parameters: each sets one or two fields (blur and width set both
+// directions). Counts (samples, firstchannel) truncate toward zero; negative ones are 0.
+struct NumberParam {
+    const char* name;
+    float TextureOptions::*field;
+    float TextureOptions::*second;
+};
+constexpr NumberParam kNumberParams[] = {
+    {"blur", &TextureOptions::sblur, &TextureOptions::tblur},
+    {"sblur", &TextureOptions::sblur, nullptr},
+    {"tblur", &TextureOptions::tblur, nullptr},
+    {"width", &TextureOptions::swidth, &TextureOptions::twidth},
+    {"swidth", &TextureOptions::swidth, nullptr},
+    {"twidth", &TextureOptions::twidth, nullptr},
+    {"fill", &TextureOptions::fill, nullptr},
+    {"bias", &TextureOptions::bias, nullptr},
+};
+
+// Applies one numeric parameter; false when the name is not a lookup parameter.
 bool set_number(TextureOptions& o, const std::string& name, float x) {
-    auto count = [](float v) { return v > 0.f ? int(std::min(v, 1e6f)) : 0; };
-    if (name == "blur") o.sblur = o.tblur = x;
-    else if (name == "sblur") o.sblur = x;
-    else if (name == "tblur") o.tblur = x;
-    else if (name == "width") o.swidth = o.twidth = x;
-    else if (name == "swidth") o.swidth = x;
-    else if (name == "twidth") o.twidth = x;
-    else if (name == "samples") o.samples = count(x);
-    else if (name == "fill") o.fill = x;
-    else if (name == "bias") o.bias = x;
-    else if (name == "firstchannel") o.first_channel = count(x);
-    else return false;
-    return true;
+    const int count = x > 0.f ? int(std::min(x, 1e6f)) : 0;
+    if (name == "samples" || name == "firstchannel") {
+        (name == "samples" ? o.samples : o.first_channel) = count;
+        return true;
+    }
+    for (const NumberParam& p : kNumberParams)
+        if (name == p.name) {
+            o.*p.field = x;
+            if (p.second) o.*p.second = x;
+            return true;
+        }
+    return false;
 }
 
+struct FilterName {
+    const char* name;
+    TextureFilter filter;
+};
+constexpr FilterName kFilterNames[] = {
+    {"gaussian", TextureFilter::Gaussian},
+    {"disk", TextureFilter::Gaussian},
+    {"radial-bspline", TextureFilter::Gaussian},
+    {"box", TextureFilter::Box},
+    {"triangle", TextureFilter::Box},
+    {"closest", TextureFilter::Closest},
+    {"point", TextureFilter::Closest},
+};
+
 bool parse_filter(const std::string& name, TextureFilter& out) {
-    if (name == "gaussian" || name == "disk" || name == "radial-bspline") out = TextureFilter::Gaussian;
-    else if (name == "box" || name == "triangle") out = TextureFilter::Box;
-    else if (name == "closest" || name == "point") out = TextureFilter::Closest;
-    else return false;
-    return true;
+    for (const FilterName& f : kFilterNames)
+        if (name == f.name) {
+            out = f.filter;
+            return true;
+        }
+    return false;
 }
 
 // Unknown names, a filter name we do not know and values of the wrong type warn and are
@@ -74,8 +105,10 @@ template <typename T> LookupParams parse_params(const CallCtx<T>& c, size_t firs
             warn_once(c, "texture lookup: unknown parameter \"" + name + "\" ignored");
             continue;
         }
-        if (v.varying) p.varying.emplace_back(name, k + 1);
-        else set_number(p.uniform, name, float(v.get(0, 0)));
+        if (v.varying)
+            p.varying.emplace_back(name, k + 1);
+        else
+            set_number(p.uniform, name, float(v.get(0, 0)));
     }
     return p;
 }
@@ -92,7 +125,8 @@ template <typename T>
 void run_lookups(const CallCtx<T>& c, const std::string& name, const LookupParams& p,
                  const LookupCall& lookup, const std::function<void(float fill)>& no_service) {
     if (!c.options->textures) {
-        warn_once(c, "\"" + name + "\": no texture service in this run (a build without "
+        warn_once(c, "\"" + name +
+                         "\": no texture service in this run (a build without "
                          "OpenImageIO), using the fill value");
         no_service(p.uniform.fill);
         return;
@@ -100,7 +134,8 @@ void run_lookups(const CallCtx<T>& c, const std::string& name, const LookupParam
     const uint32_t n = c.width();
     std::vector<uint8_t> active(n, 1);
     if (c.mask)
-        for (uint32_t i = 0; i < n; ++i) active[i] = c.active(i) ? 1 : 0;
+        for (uint32_t i = 0; i < n; ++i)
+            active[i] = c.active(i) ? 1 : 0;
     auto report = [&](const LookupStatus& s) {
         if (!s.warning.empty()) c.warn(s.warning);
     };
@@ -111,7 +146,8 @@ void run_lookups(const CallCtx<T>& c, const std::string& name, const LookupParam
     for (uint32_t i = 0; i < n; ++i) {
         if (!active[i]) continue;
         TextureOptions o = p.uniform;
-        for (const auto& [pname, arg] : p.varying) set_number(o, pname, float(c.f(arg, i)));
+        for (const auto& [pname, arg] : p.varying)
+            set_number(o, pname, float(c.f(arg, i)));
         report(lookup(o, LaneSet{1, nullptr}, i));
     }
 }
@@ -120,13 +156,15 @@ void run_lookups(const CallCtx<T>& c, const std::string& name, const LookupParam
 // what the service reads.
 template <typename T> std::vector<float> lanes_of(const CallCtx<T>& c, size_t arg, int comp) {
     std::vector<float> out(c.width());
-    for (uint32_t i = 0; i < c.width(); ++i) out[i] = float(c.arg(arg).get(comp, i));
+    for (uint32_t i = 0; i < c.width(); ++i)
+        out[i] = float(c.arg(arg).get(comp, i));
     return out;
 }
 template <typename T> std::vector<float> lanes_of(const Value<T>* v, uint32_t n) {
     std::vector<float> out(n, 0.f);
     if (v)
-        for (uint32_t i = 0; i < n; ++i) out[i] = float(v->get(0, i));
+        for (uint32_t i = 0; i < n; ++i)
+            out[i] = float(v->get(0, i));
     return out;
 }
 
@@ -135,18 +173,22 @@ template <typename T> struct Channels {
     std::vector<std::vector<float>> data;
     std::vector<float*> ptrs;
     Channels(int channels, uint32_t n) : data(size_t(channels), std::vector<float>(n, 0.f)) {
-        for (auto& d : data) ptrs.push_back(d.data());
+        for (auto& d : data)
+            ptrs.push_back(d.data());
     }
     float* const* at(size_t offset) {
-        for (size_t k = 0; k < ptrs.size(); ++k) ptrs[k] = data[k].data() + offset;
+        for (size_t k = 0; k < ptrs.size(); ++k)
+            ptrs[k] = data[k].data() + offset;
         return ptrs.data();
     }
     void fill(float x) {
-        for (auto& d : data) std::fill(d.begin(), d.end(), x);
+        for (auto& d : data)
+            std::fill(d.begin(), d.end(), x);
     }
     void store(CallCtx<T>& c) const {
         for (size_t k = 0; k < data.size(); ++k)
-            for (uint32_t i = 0; i < c.width(); ++i) c.result->at(int(k), i) = T(data[k][i]);
+            for (uint32_t i = 0; i < c.width(); ++i)
+                c.result->at(int(k), i) = T(data[k][i]);
     }
 };
 
@@ -162,7 +204,8 @@ template <typename T> BuiltinFn<T> texture_fn(int corners, int channels) {
             st[0] = lanes_of(s, n);
             st[1] = lanes_of(t, n);
         } else {
-            for (int k = 0; k < 2 * corners; ++k) st[size_t(k)] = lanes_of(c, size_t(k + 1), 0);
+            for (int k = 0; k < 2 * corners; ++k)
+                st[size_t(k)] = lanes_of(c, size_t(k + 1), 0);
         }
         const size_t stride = corners == 4 ? 1 : 0; // one point: every corner is corner 0
         Channels<T> out(channels, n);
@@ -188,7 +231,8 @@ template <typename T> struct Corners3 {
     size_t stride;
     Corners3(const CallCtx<T>& c, size_t first, int corners) : stride(corners == 4 ? 1 : 0) {
         for (int k = 0; k < corners; ++k)
-            for (int a = 0; a < 3; ++a) xyz[size_t(3 * k + a)] = lanes_of(c, first + size_t(k), a);
+            for (int a = 0; a < 3; ++a)
+                xyz[size_t(3 * k + a)] = lanes_of(c, first + size_t(k), a);
     }
     VectorQuad quad(size_t off) const {
         VectorQuad q;
@@ -208,8 +252,8 @@ template <typename T> BuiltinFn<T> environment_fn(int corners, int channels) {
         run_lookups(
             c, c.s(0), parse_params(c, size_t(1 + corners)),
             [&](const TextureOptions& o, const LaneSet& lanes, size_t off) {
-                return c.options->textures->environment(c.s(0), o, lanes, dirs.quad(off),
-                                                        channels, out.at(off));
+                return c.options->textures->environment(c.s(0), o, lanes, dirs.quad(off), channels,
+                                                        out.at(off));
             },
             [&](float fill) { out.fill(fill); });
         out.store(c);
@@ -222,7 +266,8 @@ template <typename T> ref::Mat4<float> current_to_world(const CallCtx<T>& c) {
     auto it = c.options->spaces.find("world");
     if (it == c.options->spaces.end()) return ref::identity_matrix<float>();
     ref::Mat4<float> m;
-    for (int k = 0; k < 16; ++k) m.m[k / 4][k % 4] = it->second[size_t(k)];
+    for (int k = 0; k < 16; ++k)
+        m.m[k / 4][k % 4] = it->second[size_t(k)];
     return ref::inverse(m);
 }
 
@@ -234,7 +279,8 @@ template <typename T> BuiltinFn<T> shadow_fn(int corners) {
         if (c.s(0) == "raytrace") {
             warn_once(c, "shadow(\"raytrace\", …) traces the scene in the RI layer; a lone "
                          "shader run has none and is lit (0)");
-            for (uint32_t i = 0; i < c.width(); ++i) c.result->at(0, i) = T(0);
+            for (uint32_t i = 0; i < c.width(); ++i)
+                c.result->at(0, i) = T(0);
             return;
         }
         Corners3<T> points(c, 1, corners);
@@ -261,7 +307,8 @@ template <typename T> BuiltinFn<T> shadow_fn(int corners) {
 
 // Writes `numbers` into textureinfo's out argument when they fit its type: 1 number a
 // float, 3 a triple, 16 a matrix, n an array of n floats.
-template <typename T> bool write_numbers(CallCtx<T>& c, size_t k, const std::vector<float>& numbers) {
+template <typename T>
+bool write_numbers(CallCtx<T>& c, size_t k, const std::vector<float>& numbers) {
     Value<T>& o = *c.outs[k];
     const size_t n = numbers.size();
     const bool fits = (o.kind == ir::Kind::F32 && o.elems == n) ||
@@ -270,7 +317,8 @@ template <typename T> bool write_numbers(CallCtx<T>& c, size_t k, const std::vec
     if (!fits) return false;
     for (uint32_t i = 0; i < o.width; ++i)
         if (c.active(i))
-            for (size_t j = 0; j < n; ++j) o.f[j * o.width + i] = T(numbers[j]);
+            for (size_t j = 0; j < n; ++j)
+                o.f[j * o.width + i] = T(numbers[j]);
     return true;
 }
 
@@ -282,23 +330,29 @@ template <typename T> void textureinfo(CallCtx<T>& c) {
     bool ok = false;
     const std::string& query = c.s(1);
     if (!c.options->textures) {
-        warn_once(c, "\"" + c.s(0) + "\": no texture service in this run (a build without "
+        warn_once(c, "\"" + c.s(0) +
+                         "\": no texture service in this run (a build without "
                          "OpenImageIO), textureinfo gives 0");
-    } else if (c.outs.size() > 2 && c.outs[2] && c.options->textures->texture_info(c.s(0), query, v)) {
+    } else if (c.outs.size() > 2 && c.outs[2] &&
+               c.options->textures->texture_info(c.s(0), query, v)) {
         if (v.is_text) {
             ok = c.outs[2]->kind == ir::Kind::Str && c.outs[2]->elems == 1;
             if (ok && c.active(0)) c.outs[2]->s[0] = v.text;
         } else {
-            if ((query == "viewingmatrix" || query == "projectionmatrix") && v.numbers.size() == 16) {
+            if ((query == "viewingmatrix" || query == "projectionmatrix") &&
+                v.numbers.size() == 16) {
                 ref::Mat4<float> m;
-                for (int k = 0; k < 16; ++k) m.m[k / 4][k % 4] = v.numbers[size_t(k)];
+                for (int k = 0; k < 16; ++k)
+                    m.m[k / 4][k % 4] = v.numbers[size_t(k)];
                 m = ref::multiply(current_to_world(c), m);
-                for (int k = 0; k < 16; ++k) v.numbers[size_t(k)] = m.m[k / 4][k % 4];
+                for (int k = 0; k < 16; ++k)
+                    v.numbers[size_t(k)] = m.m[k / 4][k % 4];
             }
             ok = write_numbers(c, 2, v.numbers);
         }
     }
-    for (uint32_t i = 0; i < c.width(); ++i) c.result->at(0, i) = ok ? T(1) : T(0);
+    for (uint32_t i = 0; i < c.width(); ++i)
+        c.result->at(0, i) = ok ? T(1) : T(0);
 }
 
 } // namespace

@@ -22,34 +22,42 @@ public:
     LookupStatus texture(const std::string& n, const TextureOptions& o, const LaneSet& l,
                          const TextureQuad& q, int channels, float* const* out) const override {
         record(n, o, l);
-        for (int k = 0; k < 4; ++k) corners.insert(corners.end(), {q.s[k][0], q.t[k][0]});
+        for (int k = 0; k < 4; ++k)
+            corners.insert(corners.end(), {q.s[k][0], q.t[k][0]});
         // Result: channel c of lane i is s of corner 0 + 10·c.
         for (size_t i = 0; i < l.count; ++i)
-            for (int c = 0; c < channels; ++c) out[c][i] = q.s[0][i] + 10.f * float(c);
+            for (int c = 0; c < channels; ++c)
+                out[c][i] = q.s[0][i] + 10.f * float(c);
         return {};
     }
     LookupStatus environment(const std::string& n, const TextureOptions& o, const LaneSet& l,
                              const VectorQuad& q, int channels, float* const* out) const override {
         record(n, o, l);
         for (size_t i = 0; i < l.count; ++i)
-            for (int c = 0; c < channels; ++c) out[c][i] = q.x[0][i];
+            for (int c = 0; c < channels; ++c)
+                out[c][i] = q.x[0][i];
         return {};
     }
     LookupStatus shadow(const std::string& n, const TextureOptions& o, const LaneSet& l,
                         const VectorQuad& q, float* out) const override {
         record(n, o, l);
-        for (int k = 0; k < 4; ++k) corners.insert(corners.end(), {q.x[k][0], q.y[k][0], q.z[k][0]});
-        for (size_t i = 0; i < l.count; ++i) out[i] = q.z[0][i];
+        for (int k = 0; k < 4; ++k)
+            corners.insert(corners.end(), {q.x[k][0], q.y[k][0], q.z[k][0]});
+        for (size_t i = 0; i < l.count; ++i)
+            out[i] = q.z[0][i];
         return {};
     }
     bool texture_info(const std::string& n, const std::string& query,
                       TextureInfoValue& out) const override {
         name = n;
-        if (query == "resolution") out.numbers = {640, 480};
-        else if (query == "type") out.text = "shadow", out.is_text = true;
+        if (query == "resolution")
+            out.numbers = {640, 480};
+        else if (query == "type")
+            out.text = "shadow", out.is_text = true;
         else if (query == "viewingmatrix")
             out.numbers = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}; // translate (5, 6, 7)
-        else return false;
+        else
+            return false;
         return true;
     }
 

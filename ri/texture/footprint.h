@@ -9,15 +9,15 @@
 namespace sljit::tex {
 
 struct Footprint2 {
-    float s, t;         // centre
-    float dsdx, dtdx;   // the u axis: from the edge (c0, c3) to the edge (c1, c2)
-    float dsdy, dtdy;   // the v axis: from the edge (c0, c1) to the edge (c3, c2)
+    float s, t;       // centre
+    float dsdx, dtdx; // the u axis: from the edge (c0, c3) to the edge (c1, c2)
+    float dsdy, dtdy; // the v axis: from the edge (c0, c1) to the edge (c3, c2)
 };
 
 struct Footprint3 {
-    float x[3];   // centre
-    float dx[3];  // u axis
-    float dy[3];  // v axis
+    float x[3];  // centre
+    float dx[3]; // u axis
+    float dy[3]; // v axis
 };
 
 // The quadrilateral's centre is the mean of its corners; each axis the mean of the two

@@ -41,7 +41,7 @@ struct RunResult {
 };
 
 RunResult run(const std::string& source, Batch& b, const TextureService* ts,
-        std::map<std::string, interp::ParamValue> params = {}) {
+              std::map<std::string, interp::ParamValue> params = {}) {
     ir::Function fn = compile_shader(source);
     interp::RunOptions opts;
     opts.textures = ts;
@@ -65,7 +65,7 @@ TEST(InterpTexture, EveryFormOfTexture) {
             green = texture(map[1], s, t, "blur", blur);
             filled = texture(map[1], s, t, "fill", 0.5, "filter", "box");
         })",
-                b, &ts, {{"map", interp::ParamValue(texture_path("checker.tx"))}});
+                      b, &ts, {{"map", interp::ParamValue(texture_path("checker.tx"))}});
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
     EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
     const auto* Ci = b.find("Ci");
@@ -93,7 +93,8 @@ TEST(InterpTexture, DoublePrecisionRunMatchesTheTexels) {
     BatchD b(4);
     for (const char* name : {"s", "t"}) {
         auto& v = b.add(name, 1);
-        for (size_t i = 0; i < 4; ++i) v.at(0, i) = f.find(name)->at(0, i);
+        for (size_t i = 0; i < 4; ++i)
+            v.at(0, i) = f.find(name)->at(0, i);
     }
     b.add("P", 3);
     ir::Function fn = compile_shader("surface d(string map = \"\") { Ci = texture(map, s, t); }");
@@ -102,35 +103,39 @@ TEST(InterpTexture, DoublePrecisionRunMatchesTheTexels) {
     opts.params["map"] = interp::ParamValue(texture_path("checker.tx"));
     ASSERT_TRUE(interp::run(fn, b, opts).empty());
     for (size_t i = 0; i < 4; ++i)
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(b.find("Ci")->at(c, i), kExpected[i][c], 1e-6) << i;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(b.find("Ci")->at(c, i), kExpected[i][c], 1e-6) << i;
 }
 
 TEST(InterpTexture, ImplicitCoordinatesReadSAndT) {
     OiioTextureService ts;
     Batch b = make_points();
-    RunResult r = run("surface t(string map = \"\") { float x = s + t; Ci = texture(map) + x * 0; }", b,
-                &ts, {{"map", interp::ParamValue(texture_path("checker.tx"))}});
+    RunResult r =
+        run("surface t(string map = \"\") { float x = s + t; Ci = texture(map) + x * 0; }", b, &ts,
+            {{"map", interp::ParamValue(texture_path("checker.tx"))}});
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
-    for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(b.find("Ci")->at(2, i), kExpected[i][2], 1e-6f);
+    for (size_t i = 0; i < 4; ++i)
+        EXPECT_NEAR(b.find("Ci")->at(2, i), kExpected[i][2], 1e-6f);
 }
 
 TEST(InterpTexture, EnvironmentOfTheNormal) {
     OiioTextureService ts;
     Batch b = make_points({}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}});
     RunResult r = run("surface e(string map = \"\") { Ci = environment(map, N); "
-                "Oi = environment(map, N, N, N, N); }",
-                b, &ts, {{"map", interp::ParamValue(texture_path("latlong.tx"))}});
+                      "Oi = environment(map, N, N, N, N); }",
+                      b, &ts, {{"map", interp::ParamValue(texture_path("latlong.tx"))}});
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
     const auto* Ci = b.find("Ci");
     auto red = [](float s) { return (s * 64 - 0.5f) / 63; }; // latlong.tx's ramps
     auto green = [](float t) { return (t * 32 - 0.5f) / 31; };
-    EXPECT_NEAR(Ci->at(0, 0), red(0.25f), 2e-3f);  // +x
+    EXPECT_NEAR(Ci->at(0, 0), red(0.25f), 2e-3f); // +x
     EXPECT_NEAR(Ci->at(1, 0), green(0.5f), 2e-3f);
-    EXPECT_NEAR(Ci->at(1, 1), 0.f, 2e-3f);         // +y: the top row
-    EXPECT_NEAR(Ci->at(0, 2), red(0.5f), 2e-3f);   // +z: the centre
-    EXPECT_NEAR(Ci->at(0, 3), red(0.75f), 2e-3f);  // -x
+    EXPECT_NEAR(Ci->at(1, 1), 0.f, 2e-3f);        // +y: the top row
+    EXPECT_NEAR(Ci->at(0, 2), red(0.5f), 2e-3f);  // +z: the centre
+    EXPECT_NEAR(Ci->at(0, 3), red(0.75f), 2e-3f); // -x
     for (size_t i = 0; i < 4; ++i)
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(b.find("Oi")->at(c, i), Ci->at(c, i));
+        for (int c = 0; c < 3; ++c)
+            EXPECT_EQ(b.find("Oi")->at(c, i), Ci->at(c, i));
 }
 
 TEST(InterpTexture, ShadowInWorldSpace) {
@@ -161,7 +166,8 @@ TEST(InterpTexture, RaytracedShadowNeedsAScene) {
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
     ASSERT_EQ(r.warnings.size(), 1u);
     EXPECT_NE(r.warnings[0].find("RI layer"), std::string::npos) << r.warnings[0];
-    for (size_t i = 0; i < 4; ++i) EXPECT_EQ(b.find("Ci")->at(0, i), 0.f);
+    for (size_t i = 0; i < 4; ++i)
+        EXPECT_EQ(b.find("Ci")->at(0, i), 0.f);
 }
 
 TEST(InterpTexture, TextureInfo) {
@@ -183,9 +189,9 @@ TEST(InterpTexture, TextureInfo) {
             Oi = color(a + c + k + v, bad + none, comp(m, 3, 2));
             if (kind == "shadow") isshadow = 1;
         })",
-                b, &ts,
-                {{"map", interp::ParamValue(texture_path("latlong.tx"))},
-                 {"shadowmap", interp::ParamValue(texture_path("depth.tx"))}});
+                      b, &ts,
+                      {{"map", interp::ParamValue(texture_path("latlong.tx"))},
+                       {"shadowmap", interp::ParamValue(texture_path("depth.tx"))}});
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
     EXPECT_EQ(b.find("Ci")->at(0, 0), 64.f);
     EXPECT_EQ(b.find("Ci")->at(1, 0), 32.f);
@@ -204,12 +210,13 @@ TEST(InterpTexture, MissingFileWarnsOncePerName) {
             Ci = texture("no/such/a.tx", s, t, "fill", 0.25) + texture("no/such/a.tx", t, s);
             Oi = texture("no/such/b.tx", s, t);
         })",
-                b, &ts);
+                      b, &ts);
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
     ASSERT_EQ(r.warnings.size(), 2u);
     EXPECT_NE(r.warnings[0].find("no/such/a.tx"), std::string::npos) << r.warnings[0];
     EXPECT_NE(r.warnings[1].find("no/such/b.tx"), std::string::npos) << r.warnings[1];
-    for (size_t i = 0; i < 4; ++i) EXPECT_EQ(b.find("Ci")->at(0, i), 0.25f);
+    for (size_t i = 0; i < 4; ++i)
+        EXPECT_EQ(b.find("Ci")->at(0, i), 0.25f);
 }
 
 TEST(InterpTexture, WithoutAServiceWarnsAndFills) {
@@ -219,7 +226,7 @@ TEST(InterpTexture, WithoutAServiceWarnsAndFills) {
             Ci = texture("a.tx", s, t, "fill", 0.5) + environment("a.tx", N);
             Oi = shadow("b.tx", P);
         })",
-                b, nullptr);
+                      b, nullptr);
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
     ASSERT_EQ(r.warnings.size(), 2u); // once per name, over 4 lanes and two calls
     EXPECT_NE(r.warnings[0].find("no texture service"), std::string::npos) << r.warnings[0];
@@ -232,9 +239,10 @@ TEST(InterpTexture, WithoutAServiceWarnsAndFills) {
 TEST(InterpTexture, BadParametersWarn) {
     OiioTextureService ts;
     Batch b = make_points();
-    RunResult r = run("surface p(string map = \"\") { Ci = texture(map, s, t, \"filter\", \"sinc\", "
-                "\"wobble\", 1); }",
-                b, &ts, {{"map", interp::ParamValue(texture_path("checker.tx"))}});
+    RunResult r =
+        run("surface p(string map = \"\") { Ci = texture(map, s, t, \"filter\", \"sinc\", "
+            "\"wobble\", 1); }",
+            b, &ts, {{"map", interp::ParamValue(texture_path("checker.tx"))}});
     ASSERT_TRUE(r.errors.empty()) << r.errors[0];
     ASSERT_EQ(r.warnings.size(), 2u);
     EXPECT_NE(r.warnings[0].find("sinc"), std::string::npos);

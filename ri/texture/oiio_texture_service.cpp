@@ -47,7 +47,8 @@ TextureOpt make_options(const TextureOptions& o) {
 void fill_lanes(const LaneSet& lanes, int channels, float fill, float* const* out) {
     for (size_t i = 0; i < lanes.count; ++i)
         if (lanes.on(i))
-            for (int c = 0; c < channels; ++c) out[c][i] = fill;
+            for (int c = 0; c < channels; ++c)
+                out[c][i] = fill;
 }
 
 // OIIO's "textureformat" names as SL's textureinfo "type" values.
@@ -89,7 +90,9 @@ OiioTextureService::OiioTextureService(const OiioTextureSettings& settings)
     if (!settings.search_path.empty()) system_->attribute("searchpath", settings.search_path);
 }
 
-OiioTextureService::~OiioTextureService() { OIIO::TextureSystem::destroy(system_); }
+OiioTextureService::~OiioTextureService() {
+    OIIO::TextureSystem::destroy(system_);
+}
 
 LookupStatus OiioTextureService::failure(const std::string& name, const std::string& reason) const {
     LookupStatus status;
@@ -119,7 +122,8 @@ LookupStatus OiioTextureService::texture(const std::string& name, const TextureO
         if (!lanes.on(i)) continue;
         const Footprint2 f = footprint(quad, i);
         if (!std::isfinite(((f.s + f.t) + (f.dsdx + f.dtdx)) + (f.dsdy + f.dtdy))) {
-            for (int c = 0; c < channels; ++c) out[c][i] = options.fill; // garbage in: fill
+            for (int c = 0; c < channels; ++c)
+                out[c][i] = options.fill; // garbage in: fill
             continue;
         }
         if (!system_->texture(handle, thread, opt, f.s, f.t, f.dsdx, f.dtdx, f.dsdy, f.dtdy,
@@ -127,15 +131,15 @@ LookupStatus OiioTextureService::texture(const std::string& name, const TextureO
             fill_lanes(lanes, channels, options.fill, out);
             return failure(name, "texture \"" + name + "\": " + take_error("lookup failed"));
         }
-        for (int c = 0; c < channels; ++c) out[c][i] = result[c];
+        for (int c = 0; c < channels; ++c)
+            out[c][i] = result[c];
     }
     return {};
 }
 
-LookupStatus OiioTextureService::environment(const std::string& name,
-                                             const TextureOptions& options, const LaneSet& lanes,
-                                             const VectorQuad& directions, int channels,
-                                             float* const* out) const {
+LookupStatus OiioTextureService::environment(const std::string& name, const TextureOptions& options,
+                                             const LaneSet& lanes, const VectorQuad& directions,
+                                             int channels, float* const* out) const {
     auto* thread = system_->get_perthread_info();
     auto* handle = system_->get_texture_handle(OIIO::ustring(name), thread);
     if (!handle || !system_->good(handle)) {
@@ -152,17 +156,20 @@ LookupStatus OiioTextureService::environment(const std::string& name,
         const float len = std::sqrt((f.x[0] * f.x[0] + f.x[1] * f.x[1]) + f.x[2] * f.x[2]);
         const float axes = ((f.dx[0] + f.dx[1]) + f.dx[2]) + ((f.dy[0] + f.dy[1]) + f.dy[2]);
         if (!(len > 0.f) || !std::isfinite(len + axes)) {
-            for (int c = 0; c < channels; ++c) out[c][i] = options.fill;
+            for (int c = 0; c < channels; ++c)
+                out[c][i] = options.fill;
             continue;
         }
-        for (int a = 0; a < 3; ++a) f.x[a] /= len, f.dx[a] /= len, f.dy[a] /= len;
+        for (int a = 0; a < 3; ++a)
+            f.x[a] /= len, f.dx[a] /= len, f.dy[a] /= len;
         if (!system_->environment(handle, thread, opt, {f.x[0], f.x[1], f.x[2]},
                                   {f.dx[0], f.dx[1], f.dx[2]}, {f.dy[0], f.dy[1], f.dy[2]},
                                   channels, result)) {
             fill_lanes(lanes, channels, options.fill, out);
             return failure(name, "environment \"" + name + "\": " + take_error("lookup failed"));
         }
-        for (int c = 0; c < channels; ++c) out[c][i] = result[c];
+        for (int c = 0; c < channels; ++c)
+            out[c][i] = result[c];
     }
     return {};
 }

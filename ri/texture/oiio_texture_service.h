@@ -40,8 +40,7 @@ public:
                              const LaneSet& lanes, const VectorQuad& directions, int channels,
                              float* const* out) const override;
     LookupStatus shadow(const std::string& name, const TextureOptions& options,
-                        const LaneSet& lanes, const VectorQuad& points,
-                        float* out) const override;
+                        const LaneSet& lanes, const VectorQuad& points, float* out) const override;
     bool texture_info(const std::string& name, const std::string& query,
                       TextureInfoValue& out) const override;
 

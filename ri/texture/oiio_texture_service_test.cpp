@@ -25,7 +25,8 @@ std::vector<float> lookup(const TextureService& ts, const std::string& name, flo
     TextureQuad q{{&cs[0], &cs[1], &cs[2], &cs[3]}, {&ct[0], &ct[1], &ct[2], &ct[3]}};
     std::vector<float> out(size_t(channels), -1.f);
     std::vector<float*> ptrs;
-    for (float& x : out) ptrs.push_back(&x);
+    for (float& x : out)
+        ptrs.push_back(&x);
     LookupStatus st = ts.texture(name, o, LaneSet{1, nullptr}, q, channels, ptrs.data());
     if (status) *status = st;
     return out;
@@ -46,7 +47,8 @@ TEST(OiioTexture, TexelCentresGiveTheTexels) {
     ASSERT_TRUE(texels.read(0, 0, true, OIIO::TypeFloat)) << texels.geterror();
     // Bilinear weights at a texel centre are exactly (1, 0): only float rounding remains.
     constexpr float kTol = 1e-6f;
-    for (TextureFilter filter : {TextureFilter::Gaussian, TextureFilter::Box, TextureFilter::Closest}) {
+    for (TextureFilter filter :
+         {TextureFilter::Gaussian, TextureFilter::Box, TextureFilter::Closest}) {
         TextureOptions o;
         o.filter = filter;
         for (int y = 0; y < 8; ++y)
@@ -99,7 +101,8 @@ TEST(OiioTexture, CornerRegionAverages) {
     OiioTextureService ts;
     // A footprint of one 8-texel square centred on it stays white; one of the whole map is
     // the mean of the checker.
-    const float square = lookup(ts, texture_path("blocks.tx"), 4.f / 64, 4.f / 64, {}, 1, 1.f / 64)[0];
+    const float square =
+        lookup(ts, texture_path("blocks.tx"), 4.f / 64, 4.f / 64, {}, 1, 1.f / 64)[0];
     EXPECT_NEAR(square, 1.f, 0.05f);
     const float all = lookup(ts, texture_path("blocks.tx"), 0.5f, 0.5f, {}, 1, 1.f)[0];
     EXPECT_NEAR(all, 0.5f, 0.05f);
@@ -133,7 +136,8 @@ TEST(OiioTexture, ConcurrentLookupsAgree) {
                 if (std::abs(v[0] - expect) > 1e-6f) ++wrong;
             }
         });
-    for (auto& t : threads) t.join();
+    for (auto& t : threads)
+        t.join();
     EXPECT_EQ(wrong.load(), 0);
 }
 

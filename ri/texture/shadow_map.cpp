@@ -13,7 +13,8 @@ namespace {
 bool read_matrix(const OIIO::ImageSpec& spec, const char* name, ref::Mat4<float>& out) {
     float m[16];
     if (!spec.getattribute(name, OIIO::TypeMatrix44, m)) return false;
-    for (int k = 0; k < 16; ++k) out.m[k / 4][k % 4] = m[k];
+    for (int k = 0; k < 16; ++k)
+        out.m[k / 4][k % 4] = m[k];
     return true;
 }
 

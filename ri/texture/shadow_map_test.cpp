@@ -16,11 +16,14 @@ struct Region {
     float xs[4], ys[4], zs[4];
     Region(float x, float y, float z, float dx = 0.f, float dy = 0.f) {
         const float hx = dx * 0.5f, hy = dy * 0.5f;
-        const float cx[4] = {x - hx, x + hx, x + hx, x - hx}, cy[4] = {y - hy, y - hy, y + hy, y + hy};
-        for (int k = 0; k < 4; ++k) xs[k] = cx[k], ys[k] = cy[k], zs[k] = z;
+        const float cx[4] = {x - hx, x + hx, x + hx, x - hx},
+                    cy[4] = {y - hy, y - hy, y + hy, y + hy};
+        for (int k = 0; k < 4; ++k)
+            xs[k] = cx[k], ys[k] = cy[k], zs[k] = z;
     }
     VectorQuad quad() const {
-        return {{&xs[0], &xs[1], &xs[2], &xs[3]}, {&ys[0], &ys[1], &ys[2], &ys[3]},
+        return {{&xs[0], &xs[1], &xs[2], &xs[3]},
+                {&ys[0], &ys[1], &ys[2], &ys[3]},
                 {&zs[0], &zs[1], &zs[2], &zs[3]}};
     }
 };
@@ -40,7 +43,8 @@ ShadowMap half_occluded_map() {
     m.width = m.height = 16;
     m.world_to_camera = m.world_to_screen = ref::identity_matrix<float>();
     for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 16; ++x) m.depth.push_back(x < 8 ? 1.f : 10.f);
+        for (int x = 0; x < 16; ++x)
+            m.depth.push_back(x < 8 ? 1.f : 10.f);
     return m;
 }
 

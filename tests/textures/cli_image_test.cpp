@@ -51,14 +51,17 @@ fs::path texture_shader() {
     return p;
 }
 
-std::string map_arg(const std::string& name) { return "--set map=" + kTextures + "/" + name; }
+std::string map_arg(const std::string& name) {
+    return "--set map=" + kTextures + "/" + name;
+}
 
 TEST(CliImage, WritesTheGridAsAnImage) {
     const fs::path shader = texture_shader();
     fs::remove(kWork / "grid.exr");
     std::string err;
-    ASSERT_EQ(sljit_run("grid", shader.string() + " --grid 8x8 " + map_arg("checker.tx") +
-                                    " --vars Ci,green,Oi -o grid.exr",
+    ASSERT_EQ(sljit_run("grid",
+                        shader.string() + " --grid 8x8 " + map_arg("checker.tx") +
+                            " --vars Ci,green,Oi -o grid.exr",
                         err),
               0)
         << err;
@@ -80,22 +83,41 @@ TEST(CliImage, WritesTheGridAsAnImage) {
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) {
             for (int c = 0; c < 3; ++c)
-                EXPECT_NEAR(image.getchannel(x, y, 0, index[c]), texels.getchannel(x, y, 0, c), 1e-6f);
+                EXPECT_NEAR(image.getchannel(x, y, 0, index[c]), texels.getchannel(x, y, 0, c),
+                            1e-6f);
             EXPECT_NEAR(image.getchannel(x, y, 0, index[3]), texels.getchannel(x, y, 0, 1), 1e-6f);
             EXPECT_EQ(image.getchannel(x, y, 0, index[4]), 1.f);
         }
 }
 
+TEST(CliImage, NoExtensionMeansExr) {
+    const fs::path shader = texture_shader();
+    fs::remove(kWork / "plain");
+    std::string err;
+    ASSERT_EQ(sljit_run("plain",
+                        shader.string() + " --grid 3x2 " + map_arg("checker.tx") + " -o plain",
+                        err),
+              0)
+        << err;
+    auto in = OIIO::ImageInput::open((kWork / "plain").string());
+    ASSERT_TRUE(in) << OIIO::geterror();
+    EXPECT_STREQ(in->format_name(), "openexr");
+    EXPECT_EQ(in->spec().width, 3);
+    EXPECT_EQ(in->spec().height, 2);
+}
+
 TEST(CliImage, MissingTextureWarnsOnceAndRunsOn) {
     const fs::path shader = texture_shader();
     std::string err;
-    ASSERT_EQ(sljit_run("missing", shader.string() + " --grid 5x3 --set map=no/such/map.tx -o missing.exr",
+    ASSERT_EQ(sljit_run("missing",
+                        shader.string() + " --grid 5x3 --set map=no/such/map.tx -o missing.exr",
                         err),
               0)
         << err;
     // One warning for the 15 points and two calls, naming the map.
     size_t count = 0;
-    for (size_t at = err.find("warning:"); at != std::string::npos; at = err.find("warning:", at + 1))
+    for (size_t at = err.find("warning:"); at != std::string::npos;
+         at = err.find("warning:", at + 1))
         ++count;
     EXPECT_EQ(count, 1u) << err;
     EXPECT_NE(err.find("no/such/map.tx"), std::string::npos) << err;
@@ -108,7 +130,10 @@ TEST(CliImage, BadExtensionLeavesTheOldFile) {
     const fs::path shader = texture_shader();
     write_text(kWork / "keep.nosuchformat", "precious");
     std::string err;
-    EXPECT_NE(sljit_run("badext", shader.string() + " " + map_arg("checker.tx") + " -o keep.nosuchformat", err), 0);
+    EXPECT_NE(sljit_run("badext",
+                        shader.string() + " " + map_arg("checker.tx") + " -o keep.nosuchformat",
+                        err),
+              0);
     EXPECT_NE(err.find("keep.nosuchformat"), std::string::npos) << err;
     EXPECT_EQ(read_text(kWork / "keep.nosuchformat"), "precious");
 }
@@ -116,11 +141,17 @@ TEST(CliImage, BadExtensionLeavesTheOldFile) {
 TEST(CliImage, FailedRunLeavesTheOldImage) {
     const fs::path shader = texture_shader();
     std::string err;
-    ASSERT_EQ(sljit_run("old", shader.string() + " --grid 8x8 " + map_arg("checker.tx") + " -o old.exr", err), 0)
+    ASSERT_EQ(sljit_run("old",
+                        shader.string() + " --grid 8x8 " + map_arg("checker.tx") + " -o old.exr",
+                        err),
+              0)
         << err;
     const std::string before = read_text(kWork / "old.exr");
     // A variable the shader lacks: the write fails before any file is made.
-    EXPECT_NE(sljit_run("old2", shader.string() + " " + map_arg("checker.tx") + " --vars Nope -o old.exr", err), 0);
+    EXPECT_NE(sljit_run("old2",
+                        shader.string() + " " + map_arg("checker.tx") + " --vars Nope -o old.exr",
+                        err),
+              0);
     EXPECT_NE(err.find("Nope"), std::string::npos) << err;
     EXPECT_EQ(read_text(kWork / "old.exr"), before);
     // Nothing temporary is left beside it.
@@ -131,7 +162,11 @@ TEST(CliImage, FailedRunLeavesTheOldImage) {
 TEST(CliImage, UnwritableFolderIsAnError) {
     const fs::path shader = texture_shader();
     std::string err;
-    EXPECT_NE(sljit_run("nodir", shader.string() + " " + map_arg("checker.tx") + " -o /nonexistent/dir/x.exr", err), 0);
+    EXPECT_NE(
+        sljit_run("nodir",
+                  shader.string() + " " + map_arg("checker.tx") + " -o /nonexistent/dir/x.exr",
+                  err),
+        0);
     EXPECT_NE(err.find("/nonexistent/dir/x.exr"), std::string::npos) << err;
     EXPECT_FALSE(fs::exists("/nonexistent/dir"));
 }
