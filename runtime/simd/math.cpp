@@ -91,8 +91,12 @@ template <Precision> VF sl_pow(VF x, VF y) {
 template <Precision> VF sl_sqrt(VF x) {
     return hn::Sqrt(max_nan_to_b(x, hn::Zero(DF())));
 }
-// 1/sqrt(x), x ≤ 0 (or NaN) gives 0. The fast tier refines the hardware estimate with one
-// Newton step, r' = r·(1.5 - 0.5·x·r²); the estimate treats denormals as 0, so those are
+// Newton steps the fast inversesqrt takes after the hardware estimate: x86's rsqrtps (12
+// bits) and AVX-512's rsqrt14 need one to reach float precision, NEON's frsqrte (8 bits) two.
+constexpr int kRsqrtNewtonSteps = HWY_TARGET == HWY_NEON ? 2 : 1;
+
+// 1/sqrt(x), x ≤ 0 (or NaN) gives 0. The fast tier refines the hardware estimate with
+// Newton steps r' = r·(1.5 - 0.5·x·r²); the estimate treats denormals as 0, so those are
 // scaled by 2^24 first and the result by 2^12.
 template <Precision P> VF sl_inversesqrt(VF x) {
     MF positive = x > hn::Zero(DF());
@@ -101,8 +105,10 @@ template <Precision P> VF sl_inversesqrt(VF x) {
     if constexpr (is_fast(P)) {
         MF denormal = safe < splat(ref::kSmallestNormal);
         safe = hn::IfThenElse(denormal, safe * splat(0x1p24f), safe);
-        VF e = hn::ApproximateReciprocalSqrt(safe);
-        r = e * hn::NegMulAdd(splat(0.5f) * safe, e * e, splat(1.5f));
+        r = hn::ApproximateReciprocalSqrt(safe);
+        const VF half_x = splat(0.5f) * safe;
+        for (int i = 0; i < kRsqrtNewtonSteps; ++i)
+            r = r * hn::NegMulAdd(half_x, r * r, splat(1.5f));
         r = hn::IfThenElse(denormal, r * splat(0x1p12f), r);
         r = hn::IfThenElseZero(hn::IsFinite(safe), r); // 1/sqrt(inf) = 0, not 0·inf
     } else {

@@ -35,9 +35,8 @@ std::vector<MathForm> math_forms() {
 // Bounds against the float reference, whose library functions are within about 1 ULP of the
 // true value themselves: SLEEF's 1.0-ULP functions then differ by at most 2 (3 for the
 // compositions log(x, base) and tan near its poles), the 3.5-ULP ones by 5 (7). sqrt and
-// the exact inversesqrt are correctly rounded, hence identical; the fast inversesqrt (one
-// Newton step on the hardware estimate) is within 8 ULP: 4 on x86 (rsqrtps' 12 bits), 7 on
-// NEON (Highway refines frsqrte's 8 bits once before our step).
+// the exact inversesqrt are correctly rounded, hence identical; the fast inversesqrt (Newton
+// steps on the hardware estimate until float precision) is within 8 ULP.
 uint32_t bound(std::string_view callee, Precision p) {
     const bool fast = p == Precision::Fast;
     if (callee == "sqrt.f.f") return 0;
