@@ -10,6 +10,7 @@
 #include "tools/backends.h"
 #include "tools/grid.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -48,9 +49,11 @@ std::array<float, 16> space(std::array<double, 3> axis, double angle, double sca
     return m;
 }
 
-interp::RunOptions run_options(const ir::Function& fn, size_t count, uint32_t seed) {
+// Options for points first .. first + count − 1 of the grid.
+interp::RunOptions run_options(const ir::Function& fn, size_t first, size_t count, uint32_t seed) {
     interp::RunOptions o;
     o.seed = seed;
+    o.first_point_index = uint32_t(first);
     o.spaces["object"] = space({0, 0, 1}, 0.5, 1.2, {0.3, -0.2, 0.5});
     o.spaces["world"] = space({1, 0, 0}, 1.1, 0.9, {-0.5, 0.25, 1});
     o.spaces["shader"] = space({1, 1, 0}, 0.3, 1.1, {0.1, 0.4, -0.3});
@@ -63,7 +66,8 @@ interp::RunOptions run_options(const ir::Function& fn, size_t count, uint32_t se
         std::vector<float> values(size_t(comps) * count);
         for (int c = 0; c < comps; ++c)
             for (size_t i = 0; i < count; ++i)
-                values[size_t(c) * count + i] = float(0.8 * std::sin(0.37 * double(i) + double(c + k)));
+                values[size_t(c) * count + i] =
+                    float(0.8 * std::sin(0.37 * double(first + i) + double(c + k)));
         o.params[s.name] = interp::ParamValue(std::move(values));
     }
     return o;
@@ -229,9 +233,34 @@ void add_errors(const std::string& what, const std::vector<std::string>& errors,
     for (const std::string& e : errors) r.problems.push_back(what + ": " + e);
 }
 
-void compare_jits(const ir::Function& fn, const Batch& inputs, const Batch& reference,
-                  const interp::RunOptions& ro, const std::vector<bool>& ill,
-                  const DiffOptions& options, DiffResult& r) {
+// The float interpreter run on consecutive blocks of `width` points, each a batch of its
+// own, as a W-lane backend walks the batch. Needed because uniform state is per block there:
+// a uniform store after a varying return, or a uniform loop counter of a loop whose
+// condition varies, runs "when any lane is live", and which lanes share a block decides
+// that (IR.md section 9), so one whole-batch run is not the oracle for uniform outputs.
+Batch interp_in_blocks(const ir::Function& fn, const Batch& inputs, size_t width,
+                       const DiffOptions& options, DiffResult& r) {
+    Batch out = inputs;
+    for (size_t start = 0; start < inputs.count(); start += width) {
+        size_t n = std::min(width, inputs.count() - start);
+        Batch block(n);
+        for (const auto& [name, var] : inputs) {
+            auto& v = block.add(name, var.components);
+            for (int c = 0; c < var.components; ++c)
+                for (size_t i = 0; i < n; ++i) v.at(c, i) = var.at(c, start + i);
+        }
+        add_errors("float interpreter in blocks", interp::run(fn, block, run_options(fn, start, n, options.random_seed)), r);
+        for (const auto& [name, var] : block) {
+            auto& v = out.add(name, var.components);
+            for (int c = 0; c < var.components; ++c)
+                for (size_t i = 0; i < n; ++i) v.at(c, start + i) = var.at(c, i);
+        }
+    }
+    return out;
+}
+
+void compare_jits(const ir::Function& fn, const Batch& inputs, const interp::RunOptions& ro,
+                  const std::vector<bool>& ill, const DiffOptions& options, DiffResult& r) {
     bool exact = !uses_approximations(fn);
     for (const std::string& name : cli::backend_names()) {
         if (name.rfind("interp", 0) == 0) continue;
@@ -253,6 +282,7 @@ void compare_jits(const ir::Function& fn, const Batch& inputs, const Batch& refe
         add_errors(name + " run", run_errors, r);
         if (!run_errors.empty()) continue;
         r.jit_run.push_back(name);
+        Batch reference = interp_in_blocks(fn, inputs, name == "avx512" ? 16 : 8, options, r);
         compare_float_float(name, b, reference, exact, ill, options.jit_tolerance, r, &r.max_jit_error);
     }
 }
@@ -272,7 +302,7 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
     const ir::Function& fn = c->module.functions[0];
     Batch inputs = make_inputs(options);
     r.lanes = inputs.count();
-    interp::RunOptions ro = run_options(fn, inputs.count(), options.random_seed);
+    interp::RunOptions ro = run_options(fn, 0, inputs.count(), options.random_seed);
     std::vector<std::string> warnings;
     ro.warnings = &warnings;
 
@@ -317,7 +347,7 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
             if (errs.empty()) compare_float_float("unoptimized", ub, f, true, ill, 0, r, nullptr);
         }
     }
-    if (options.run_jit) compare_jits(fn, inputs, f, ro, ill, options, r);
+    if (options.run_jit) compare_jits(fn, inputs, ro, ill, options, r);
     return r;
 }
 

@@ -52,15 +52,18 @@ Expr Generator::constant_triple(Ty ty, double lo, double hi) {
             false, std::max({a.bound, b.bound, c.bound})};
 }
 
+// The squashes have slope 1 at 0: a steeper one would amplify rounding residue (a spline
+// at its end knot is that knot plus a few ulps) by its slope each time a loop feeds it back.
+// Long operands are clamped, not squashed, so that the text does not repeat them.
 Expr Generator::tame(Expr e, double limit) {
     if (e.bound <= limit) return e;
     std::string L = number(limit), nL = number(-limit);
+    bool long_text = e.text.size() > 120;
     if (e.ty == Ty::Float) {
-        switch (rng_.below(4)) {
+        switch (long_text ? 0 : rng_.below(4)) {
         case 0: return {"clamp(" + e.text + ", " + nL + ", " + L + ")", e.ty, e.varying, limit};
-        case 1: // a smooth squash: no kink for the two precisions to land on either side of
-            return {"(" + L + " * " + e.text + " / (1 + abs(" + e.text + ")))", e.ty, e.varying,
-                    limit};
+        case 1: // smooth: no kink for the two precisions to land on either side of
+            return {"(" + e.text + " / (1 + abs(" + e.text + ") / " + L + "))", e.ty, e.varying, limit};
         case 2: return {"(" + L + " * sin(" + e.text + " / " + L + "))", e.ty, e.varying, limit};
         default:
             return {"min(max(" + e.text + ", " + nL + "), " + L + ")", e.ty, e.varying, limit};
@@ -68,11 +71,11 @@ Expr Generator::tame(Expr e, double limit) {
     }
     if (is_triple(e.ty)) {
         std::string t = ty_name(e.ty);
-        if (rng_.chance(0.5))
+        if (long_text || rng_.chance(0.5))
             return {"clamp(" + e.text + ", " + t + " (" + nL + "), " + t + " (" + L + "))", e.ty,
                     e.varying, limit};
-        // 2x / (1 + x²) per component: at most 1 in magnitude, smooth, defined everywhere.
-        return {"(" + number(2 * limit) + " * " + e.text + " / (1 + " + e.text + " * " + e.text + "))",
+        // x / (1 + x² / L²) per component: at most L / 2 in magnitude, smooth everywhere.
+        return {"(" + e.text + " / (1 + " + e.text + " * " + e.text + " / " + number(limit * limit) + "))",
                 e.ty, e.varying, limit};
     }
     return e; // matrices are kept small where they are built (gen_matrix)

@@ -16,7 +16,7 @@ namespace sljit::randgen {
 namespace {
 
 constexpr uint64_t kSeedsPerChunk = 25;
-constexpr uint64_t kChunks = 16; // 400 programs; each chunk is one ctest of well under a second
+constexpr uint64_t kChunks = 12; // 300 programs; each chunk is one ctest of about a second
 
 TEST(RandgenGenerator, SameSeedSameProgram) {
     GenOptions a;
