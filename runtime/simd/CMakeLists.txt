@@ -22,7 +22,9 @@ set(SLJIT_SIMD_FAMILY_SOURCES
 set(SLJIT_SIMD_TARGETS)
 function(sljit_simd_target name)
     add_library(sljit_runtime_simd_${name} OBJECT ${SLJIT_SIMD_FAMILY_SOURCES})
-    target_compile_options(sljit_runtime_simd_${name} PRIVATE ${ARGN})
+    # Kernels are optimised even in Debug builds: Highway's ops are inline functions that are
+    # tens of times slower unoptimised, and the JIT calls the kernels in its lane loop.
+    target_compile_options(sljit_runtime_simd_${name} PRIVATE $<$<CONFIG:Debug>:-O2> ${ARGN})
     target_compile_definitions(sljit_runtime_simd_${name} PRIVATE HWY_COMPILE_ONLY_STATIC=1)
     target_include_directories(sljit_runtime_simd_${name} PRIVATE
         ${PROJECT_SOURCE_DIR} ${SLEEF_INCLUDE_DIR} ${HWY_INCLUDE_DIR})
