@@ -90,6 +90,29 @@ TEST(CliImage, WritesTheGridAsAnImage) {
         }
 }
 
+// On a 4×4 grid each point's footprint (from the derivatives pass's corners) covers 2×2
+// texels of the one-texel checker, so every pixel is the checker's mean: the filtered
+// lookup, not the texel under the point.
+TEST(CliImage, CoarseGridFiltersOverItsFootprint) {
+    const fs::path shader = texture_shader();
+    std::string err;
+    ASSERT_EQ(sljit_run("coarse",
+                        shader.string() + " --grid 4x4 " + map_arg("checker.tx") + " -o coarse.exr",
+                        err),
+              0)
+        << err;
+    OIIO::ImageBuf image((kWork / "coarse.exr").string());
+    ASSERT_TRUE(image.read(0, 0, true, OIIO::TypeFloat)) << image.geterror();
+    const float mean[3] = {0.5f, 0.375f, 0.5f};
+    const char* names[3] = {"Ci.R", "Ci.G", "Ci.B"};
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(image.getchannel(x, y, 0, image.spec().channelindex(names[c])), mean[c],
+                            1e-3f)
+                    << x << "," << y;
+}
+
 TEST(CliImage, NoExtensionMeansExr) {
     const fs::path shader = texture_shader();
     fs::remove(kWork / "plain");
