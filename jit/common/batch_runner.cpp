@@ -220,14 +220,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     }
     if (!direct)
         for (Output& o : outputs) batch.add(p.fn.slots[o.slot].name, o.comps).data.swap(o.staged);
-    if (options.warnings) {
-        // Block by block, a call warns once per block where the interpreter warns once:
-        // each distinct warning is reported once.
-        std::vector<std::string> seen;
-        for (const std::string& w : st.warnings)
-            if (std::find(seen.begin(), seen.end(), w) == seen.end()) seen.push_back(w);
-        options.warnings->insert(options.warnings->end(), seen.begin(), seen.end());
-    }
+    if (options.warnings) options.warnings->insert(options.warnings->end(), st.warnings.begin(), st.warnings.end());
     return errors;
 }
 

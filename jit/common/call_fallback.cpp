@@ -78,7 +78,8 @@ void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
     interp::CallCtx<float> c;
     c.lanes = uint32_t(width);
     c.options = &st.call_options;
-    c.warnings = &st.warnings;
+    std::vector<std::string> warnings;
+    c.warnings = &warnings;
     c.fn = &p.fn;
     c.mask = &lanes;
     c.args.assign(site.args.size(), nullptr);
@@ -116,6 +117,9 @@ void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
         c.counts = &counts;
     }
     site.fn(c);
+    // The blocks repeat what the interpreter warns once per run: keep each warning once.
+    for (std::string& w : warnings)
+        if (st.warned.insert(w).second) st.warnings.push_back(std::move(w));
     if (site.random_site >= 0) {
         std::vector<uint32_t>& all = st.random_counts[size_t(site.random_site)];
         for (uint32_t i = 0; i < st.block_count; ++i) all[st.block_start + i] = counts[i];

@@ -7,6 +7,7 @@
 
 #include <deque>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace sljit::jit {
@@ -24,7 +25,8 @@ struct RunState {
     std::deque<std::string> arena;                     // string results (stable addresses)
     std::vector<interp::Value<float>> slot_values;     // globals, for CallCtx::global
     std::vector<std::string> errors;
-    std::vector<std::string> warnings;
+    std::vector<std::string> warnings;       // each distinct warning once, in first order
+    std::unordered_set<std::string> warned;  // what `warnings` holds
     bool loop_limit_hit = false;
 };
 
