@@ -13,6 +13,14 @@ template <typename T> BasicBatch<T> make_grid(GridSize size) {
     auto& E = b.add("E", 3);
     auto& dPdu = b.add("dPdu", 3);
     auto& dPdv = b.add("dPdv", 3);
+    // The derivatives pass reads the derivatives of I, s and t from these (IR.md §11.1):
+    // I = P − E with E fixed, so ∂I = ∂P; s = u and t = v.
+    auto& dIdu = b.add("dIdu", 3);
+    auto& dIdv = b.add("dIdv", 3);
+    auto& dsdu = b.add("dsdu", 1);
+    b.add("dsdv", 1);
+    b.add("dtdu", 1);
+    auto& dtdv = b.add("dtdv", 1);
     auto& Cs = b.add("Cs", 3);
     auto& Os = b.add("Os", 3);
     auto& s = b.add("s", 1);
@@ -33,6 +41,7 @@ template <typename T> BasicBatch<T> make_grid(GridSize size) {
             T vv = (T(y) + T(0.5)) / h;
             u.at(0, i) = s.at(0, i) = uu;
             v.at(0, i) = t.at(0, i) = vv;
+            dsdu.at(0, i) = dtdv.at(0, i) = T(1);
             du.at(0, i) = T(1) / w;
             dv.at(0, i) = T(1) / h;
             T p[3] = {T(2) * uu - T(1), T(1) - T(2) * vv, T(1)};
@@ -41,8 +50,8 @@ template <typename T> BasicBatch<T> make_grid(GridSize size) {
                 I.at(c, i) = p[c]; // E is the origin
                 E.at(c, i) = 0;
                 N.at(c, i) = Ng.at(c, i) = c == 2 ? T(-1) : T(0);
-                dPdu.at(c, i) = c == 0 ? T(2) : T(0);
-                dPdv.at(c, i) = c == 1 ? T(-2) : T(0);
+                dPdu.at(c, i) = dIdu.at(c, i) = c == 0 ? T(2) : T(0);
+                dPdv.at(c, i) = dIdv.at(c, i) = c == 1 ? T(-2) : T(0);
                 Cs.at(c, i) = Os.at(c, i) = T(1);
             }
             alpha.at(0, i) = T(1);

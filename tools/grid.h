@@ -20,6 +20,7 @@ struct GridSize {
 // in camera space (+z forward, +y up), seen from the eye at the origin:
 //   u = (x + ½) / W, v = (y + ½) / H, s = u, t = v, du = 1/W, dv = 1/H,
 //   P = (2u − 1, 1 − 2v, 1), dPdu = (2, 0, 0), dPdv = (0, −2, 0), N = Ng = (0, 0, −1),
+//   the derivative inputs dIdu = dPdu, dIdv = dPdv, dsdu = dtdv = 1, dsdv = dtdu = 0,
 //   E = (0, 0, 0), I = P − E, Cs = Os = (1, 1, 1), time = dtime = 0, ncomps = 3, alpha = 1.
 template <typename T> BasicBatch<T> make_grid(GridSize size);
 
