@@ -12,6 +12,20 @@ option(SLJIT_BUILD_TESTS "Build the unit tests and filetests" ON)
 option(SLJIT_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(SLJIT_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SLJIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The core: frontend, IR, passes, interpreter, runtime, the CLI and their tests; no
+# OpenImageIO, benchmarks or fuzz targets. On when cross-compiling: there is no arm64 OIIO.
+if(CMAKE_CROSSCOMPILING)
+    option(SLJIT_CORE_ONLY "Build only the core (what the AArch64 build has)" ON)
+else()
+    option(SLJIT_CORE_ONLY "Build only the core (what the AArch64 build has)" OFF)
+endif()
+if(SLJIT_CORE_ONLY)
+    # Optional parts (ri/, texture in the CLI) look for OIIO and leave themselves out.
+    set(CMAKE_DISABLE_FIND_PACKAGE_OpenImageIO ON)
+    if(SLJIT_BUILD_FUZZ)
+        message(FATAL_ERROR "SLJIT_BUILD_FUZZ needs the full build: set SLJIT_CORE_ONLY=OFF")
+    endif()
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -49,7 +63,8 @@ add_subdirectory(tools)
 
 if(SLJIT_BUILD_TESTS)
     add_subdirectory(tests)
+    include(cmake/same_as_host_tests.cmake) # a cross build's results against the host's
 endif()
-if(SLJIT_BUILD_BENCH)
+if(SLJIT_BUILD_BENCH AND NOT SLJIT_CORE_ONLY)
     add_subdirectory(bench)
 endif()
