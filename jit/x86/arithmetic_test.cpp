@@ -3,6 +3,9 @@
 #include "jit/x86/test_support.h"
 #include "tools/grid.h"
 
+#include <limits>
+#include <random>
+
 namespace sljit::x86::testing {
 namespace {
 
@@ -42,6 +45,36 @@ TEST_P(ArithmeticTest, MatricesAndComparisons) {
         Oi = color(max(s, 0.3), step(0.5, s), s == t ? 1 : 0);
     })";
     check(src, 13, 7);
+}
+
+// Seeded random inputs, a fifth of them special (±0, ±inf, NaN, denormals, huge), through
+// every pure operator the IR has: the vector ops against the interpreter's scalar ones.
+TEST_P(ArithmeticTest, EveryOperatorOnRandomInputs) {
+    const char* src = R"(surface ops() {
+        float a = s, b = t, c = u;
+        float q = a / b, m = min(a, b), M = max(b, c);
+        float cmp = (a < b ? 1 : 0) + (a <= c ? 2 : 0) + (b > c ? 4 : 0) + (a >= b ? 8 : 0)
+                  + (a == b ? 16 : 0) + (a != c ? 32 : 0) + ((a < b && b < c) || !(a > c) ? 64 : 0);
+        point p = point(a, b, c), r = point(c, a, b);
+        matrix x = matrix(a, b, c, 1,  b, c, a, 0,  c, a, b, 0,  0, 0, 1, a);
+        matrix y = x * x;
+        Ci = color(q + m, M - cmp, -a * (b - c)) + color(p ^ r) + color(p . r);
+        Oi = color(comp(y, 0, 1), comp(y, 3, 3), comp(y, 2, 0)) + (p == r ? color(1) : color(0));
+    })";
+    ir::Function fn = compile_shader(src);
+    const float inf = std::numeric_limits<float>::infinity();
+    const float specials[] = {0.0f, -0.0f, inf, -inf, std::numeric_limits<float>::quiet_NaN(),
+                              1e-42f, -3e-39f, 3e38f, -2e30f, 1.0f};
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<float> uniform(-4.0f, 4.0f);
+    Batch b(301);
+    for (const char* name : {"s", "t", "u"}) {
+        auto& v = b.add(name, 1);
+        for (size_t i = 0; i < b.count(); ++i)
+            v.at(0, i) = rng() % 5 == 0 ? specials[rng() % std::size(specials)] : uniform(rng);
+    }
+    b.add("P", 3);
+    EXPECT_EQ(differential(fn, GetParam(), b, {}, 0), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, ArithmeticTest, ::testing::ValuesIn(kTargets),
