@@ -38,10 +38,11 @@ int sljit_run(const std::string& test, const std::string& args, std::string& err
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A shader that shows checker.tx at the grid's (s, t): on an 8×8 grid those are the texel
-// centres, so pixel (x, y) is texel (x, y).
-fs::path texture_shader() {
-    const fs::path p = kWork / "show_texture.sl";
+// A shader that shows its map at the grid's (s, t): on an 8×8 grid those are checker.tx's
+// texel centres, so pixel (x, y) is texel (x, y). One file per test, as ctest may run the
+// tests at once.
+fs::path texture_shader(const std::string& test) {
+    const fs::path p = kWork / (test + ".sl");
     fs::create_directories(kWork);
     write_text(p, "surface show_texture(string map = \"\"; output varying float green = 0) {\n"
                   "    Ci = texture(map, s, t);\n"
@@ -56,7 +57,7 @@ std::string map_arg(const std::string& name) {
 }
 
 TEST(CliImage, WritesTheGridAsAnImage) {
-    const fs::path shader = texture_shader();
+    const fs::path shader = texture_shader("WritesTheGridAsAnImage");
     fs::remove(kWork / "grid.exr");
     std::string err;
     ASSERT_EQ(sljit_run("grid",
@@ -94,7 +95,7 @@ TEST(CliImage, WritesTheGridAsAnImage) {
 // texels of the one-texel checker, so every pixel is the checker's mean: the filtered
 // lookup, not the texel under the point.
 TEST(CliImage, CoarseGridFiltersOverItsFootprint) {
-    const fs::path shader = texture_shader();
+    const fs::path shader = texture_shader("CoarseGridFiltersOverItsFootprint");
     std::string err;
     ASSERT_EQ(sljit_run("coarse",
                         shader.string() + " --grid 4x4 " + map_arg("checker.tx") + " -o coarse.exr",
@@ -114,7 +115,7 @@ TEST(CliImage, CoarseGridFiltersOverItsFootprint) {
 }
 
 TEST(CliImage, NoExtensionMeansExr) {
-    const fs::path shader = texture_shader();
+    const fs::path shader = texture_shader("NoExtensionMeansExr");
     fs::remove(kWork / "plain");
     std::string err;
     ASSERT_EQ(sljit_run("plain",
@@ -130,7 +131,7 @@ TEST(CliImage, NoExtensionMeansExr) {
 }
 
 TEST(CliImage, MissingTextureWarnsOnceAndRunsOn) {
-    const fs::path shader = texture_shader();
+    const fs::path shader = texture_shader("MissingTextureWarnsOnceAndRunsOn");
     std::string err;
     ASSERT_EQ(sljit_run("missing",
                         shader.string() + " --grid 5x3 --set map=no/such/map.tx -o missing.exr",
@@ -150,7 +151,7 @@ TEST(CliImage, MissingTextureWarnsOnceAndRunsOn) {
 }
 
 TEST(CliImage, BadExtensionLeavesTheOldFile) {
-    const fs::path shader = texture_shader();
+    const fs::path shader = texture_shader("BadExtensionLeavesTheOldFile");
     write_text(kWork / "keep.nosuchformat", "precious");
     std::string err;
     EXPECT_NE(sljit_run("badext",
@@ -162,7 +163,7 @@ TEST(CliImage, BadExtensionLeavesTheOldFile) {
 }
 
 TEST(CliImage, FailedRunLeavesTheOldImage) {
-    const fs::path shader = texture_shader();
+    const fs::path shader = texture_shader("FailedRunLeavesTheOldImage");
     std::string err;
     ASSERT_EQ(sljit_run("old",
                         shader.string() + " --grid 8x8 " + map_arg("checker.tx") + " -o old.exr",
@@ -177,13 +178,13 @@ TEST(CliImage, FailedRunLeavesTheOldImage) {
               0);
     EXPECT_NE(err.find("Nope"), std::string::npos) << err;
     EXPECT_EQ(read_text(kWork / "old.exr"), before);
-    // Nothing temporary is left beside it.
+    // Nothing temporary is left beside it (other tests' files may be in flight).
     for (const auto& entry : fs::directory_iterator(kWork))
-        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+        EXPECT_NE(entry.path().filename().string().rfind(".old.exr.tmp", 0), 0u) << entry.path();
 }
 
 TEST(CliImage, UnwritableFolderIsAnError) {
-    const fs::path shader = texture_shader();
+    const fs::path shader = texture_shader("UnwritableFolderIsAnError");
     std::string err;
     EXPECT_NE(
         sljit_run("nodir",
