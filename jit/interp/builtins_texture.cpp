@@ -126,8 +126,8 @@ void run_lookups(const CallCtx<T>& c, const std::string& name, const LookupParam
                  const LookupCall& lookup, const std::function<void(float fill)>& no_service) {
     if (!c.options->textures) {
         warn_once(c, "\"" + name +
-                         "\": no texture service in this run (a build without "
-                         "OpenImageIO), using the fill value");
+                         "\": no texture service in this run (none was given, or the build has "
+                         "no OpenImageIO), using the fill value");
         no_service(p.uniform.fill);
         return;
     }
@@ -331,8 +331,8 @@ template <typename T> void textureinfo(CallCtx<T>& c) {
     const std::string& query = c.s(1);
     if (!c.options->textures) {
         warn_once(c, "\"" + c.s(0) +
-                         "\": no texture service in this run (a build without "
-                         "OpenImageIO), textureinfo gives 0");
+                         "\": no texture service in this run (none was given, or the build has "
+                         "no OpenImageIO), textureinfo gives 0");
     } else if (c.outs.size() > 2 && c.outs[2] &&
                c.options->textures->texture_info(c.s(0), query, v)) {
         if (v.is_text) {
