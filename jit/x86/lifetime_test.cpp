@@ -39,7 +39,13 @@ TEST_P(LifetimeTest, TenThousandCompileDestroyCycles) {
         }
     }
     // 9,000 leaked shaders would be megabytes (each holds its code, IR copy and layout).
+    // AddressSanitizer keeps freed memory in quarantine (resident), and LeakSanitizer checks
+    // for leaks at exit instead.
+#if !defined(__SANITIZE_ADDRESS__)
     EXPECT_LT(resident_kib() - warm, 1024) << "resident set grew from " << warm << " KiB";
+#else
+    (void)warm;
+#endif
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, LifetimeTest, ::testing::ValuesIn(kTargets),
