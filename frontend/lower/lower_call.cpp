@@ -1,6 +1,7 @@
 // Lowering calls: user functions inline; cheap built-ins become IR operations; the rest
 // become calls of their mangled names (frontend/ir/IR.md lists the argument conventions).
 #include "frontend/lower/lower_impl.h"
+#include "frontend/check/globals.h"
 
 #include "shadeops/builtins.h"
 
@@ -65,8 +66,20 @@ bool Lowering::lower_inline_builtin(const Expr& e, const Overload& o, ValueId& o
     return false;
 }
 
+// The shading globals a built-in reads without being passed them must be slots of the
+// shader, or a backend cannot see them: faceforward(N, I) compares I with Ng (RI Spec 3.1
+// §15.2: "Nref = Ng"). A global the shader kind lacks is simply not declared.
+void Lowering::declare_implicit_globals(const Overload& o) {
+    if (o.name != "faceforward" || o.sig.params.size() != 2) return;
+    if (fn_.find_slot("Ng") != ir::kNoSlot) return;
+    for (const GlobalVar& g : globals_for(shader_.shader))
+        if (std::string_view(g.name) == "Ng")
+            b_.global("Ng", ir_type(Type(g.type), g.detail == Detail::Varying), !g.writable);
+}
+
 ValueId Lowering::lower_builtin(const Expr& e, const Overload& o) {
     const Signature& sig = o.sig;
+    if (o.flags & kReadsGlobals) declare_implicit_globals(o);
     std::vector<ir::CallArg> args;
     struct WriteBack {
         const Expr* target;

@@ -39,6 +39,7 @@ private:
     // Calls (lower_call.cpp)
     ir::ValueId lower_call(const Expr& e);
     ir::ValueId lower_builtin(const Expr& e, const Overload& o);
+    void declare_implicit_globals(const Overload& o);
     bool lower_inline_builtin(const Expr& e, const Overload& o, ir::ValueId& out);
 
     // Storage
