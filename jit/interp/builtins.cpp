@@ -15,6 +15,7 @@ template <typename T> const BuiltinTable<T>& builtin_table() {
         add_string_builtins(t);
         add_light_builtins(t);
         add_message_builtins(t);
+        add_renderer_builtins(t);
         add_texture_builtins(t);
         return t;
     }();

@@ -77,6 +77,7 @@ template <typename T> void add_color_builtins(BuiltinTable<T>& t);
 template <typename T> void add_string_builtins(BuiltinTable<T>& t);
 template <typename T> void add_light_builtins(BuiltinTable<T>& t);
 template <typename T> void add_message_builtins(BuiltinTable<T>& t);
+template <typename T> void add_renderer_builtins(BuiltinTable<T>& t);
 template <typename T> void add_texture_builtins(BuiltinTable<T>& t);
 
 // Shorthands for the families: a per-lane function of the context writing the result.

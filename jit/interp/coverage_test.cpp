@@ -13,19 +13,14 @@
 namespace sljit::interp {
 namespace {
 
-// Not implemented yet, by reason. Keep in step with the table: the test fails both when a
-// name here gains an implementation and when a new overload has neither.
+// Not in the table, by reason. Keep in step with it: the test fails both when a name here
+// gains an implementation and when a new overload has neither.
 const std::set<std::string> kNotYet = {
-    // derivatives (need the derivatives pass's dual values)
+    // derivatives: the derivatives pass (frontend/passes/derivatives.cpp) rewrites these into
+    // plain IR, so they never reach the interpreter or a backend
     "Du.f.f", "Du.c.c", "Du.p.p", "Du.v.v", "Du.n.n", "Dv.f.f", "Dv.c.c", "Dv.p.p", "Dv.v.v",
     "Dv.n.n", "Deriv.f.ff", "Deriv.c.cf", "Deriv.p.pf", "Deriv.v.vf", "Deriv.n.nf", "area.f.p",
     "calculatenormal.n.p", "filterstep.f.ff_p",
-    // camera and renderer state
-    "depth.f.p", "attribute.f.sa", "option.f.sa", "rendererinfo.f.sa",
-    // the volume shaders of PRMan's interior/exterior, which a group does not have
-    "incident.f.sa", "opposite.f.sa",
-    // ray tracing
-    "trace.c.pv", "occlusion.f.pnf_p", "indirectdiffuse.c.pnf_p",
 };
 
 TEST(Coverage, EveryBuiltinIsImplementedOrListed) {
