@@ -21,14 +21,15 @@ namespace {
 
 const char* kUsage =
     "usage: sljit_randgen [--time SECONDS] [--seed N] [--count N] [--out DIR] [--print SEED] [--explain]\n"
-    "                     [--minimize]\n"
+    "                     [--minimize] [--statements N]\n"
     "       sljit_randgen --file SHADER.sl\n"
     "  runs generated programs from seed N (default 1) on every backend until SECONDS pass\n"
     "  (default 60) or N programs ran; failing shaders go to DIR/randgen_<seed>.sl\n"
     "  (with --minimize also randgen_<seed>.min.sl). --print SEED writes one program to stdout;\n"
     "  --explain prints examples of the ill-conditioned lanes left out of comparisons;\n"
     "  with --print, the program is minimized to what keeps lanes ill-conditioned.\n"
-    "  --file runs one shader through the harness and prints what disagrees.\n";
+    "  --file runs one shader through the harness and prints what disagrees;\n"
+    "  --statements sets the size of the generated shader bodies (default 24).\n";
 
 bool write_file(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
@@ -52,7 +53,7 @@ std::string problem_kind(const DiffResult& r) {
 } // namespace
 
 int main(int argc, char** argv) {
-    unsigned long long seconds = 60, seed = 1, count = 0, print = 0;
+    unsigned long long seconds = 60, seed = 1, count = 0, print = 0, statements = 0;
     bool do_print = false, explain = false, minimize_failures = false;
     std::string out_dir = ".", file;
     for (int i = 1; i < argc; ++i) {
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
         if (a == "--time" && has_value) ok = parse_number(argv[++i], seconds);
         else if (a == "--seed" && has_value) ok = parse_number(argv[++i], seed);
         else if (a == "--count" && has_value) ok = parse_number(argv[++i], count);
+        else if (a == "--statements" && has_value) ok = parse_number(argv[++i], statements);
         else if (a == "--print" && has_value) ok = do_print = parse_number(argv[++i], print);
         else if (a == "--out" && has_value) out_dir = argv[++i];
         else if (a == "--file" && has_value) file = argv[++i];
@@ -81,11 +83,24 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "sljit_randgen: cannot read %s\n", file.c_str());
             return 2;
         }
-        DiffResult r = run_differential(text.str(), DiffOptions{});
+        DiffOptions all;
+        all.compare_unoptimized = true;
+        DiffResult r = run_differential(text.str(), all);
         for (const std::string& p : r.problems) std::printf("%s\n", p.c_str());
         for (const std::string& e : r.ill_examples) std::printf("ill-conditioned: %s\n", e.c_str());
         std::printf("%s: %zu problems, %zu of %zu lanes ill-conditioned, max float error %.3g\n",
                     file.c_str(), r.problems.size(), r.ill_conditioned, r.lanes, r.max_float_error);
+        if (minimize_failures && !r.problems.empty()) {
+            std::string kind = problem_kind(r);
+            DiffOptions cheap = all; // only what reproduces this kind of problem
+            cheap.run_jit = kind != "float vs double" && kind != "unoptimized";
+            cheap.compare_unoptimized = kind == "unoptimized";
+            std::string small = minimize(text.str(), [&](const std::string& candidate) {
+                DiffResult c = run_differential(candidate, cheap);
+                return c.compiled == r.compiled && problem_kind(c) == kind;
+            });
+            std::printf("minimized:\n%s", small.c_str());
+        }
         return r.problems.empty() ? 0 : 1;
     }
     if (do_print) {
@@ -105,12 +120,13 @@ int main(int argc, char** argv) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     DiffOptions options;
-    size_t programs = 0, failures = 0, lanes = 0, ill = 0;
+    size_t programs = 0, failures = 0, lanes = 0, ill = 0, skipped = 0;
     double max_error = 0, max_jit_error = 0;
     std::string jits;
     for (; elapsed() < double(seconds) && (count == 0 || programs < count); ++seed, ++programs) {
         GenOptions g;
         g.seed = seed;
+        if (statements) g.statements = int(statements);
         std::string source = generate_shader(g);
         options.compare_unoptimized = seed % 4 == 0;
         DiffResult r = run_differential(source, options);
@@ -120,11 +136,15 @@ int main(int argc, char** argv) {
         max_jit_error = std::max(max_jit_error, r.max_jit_error);
         if (jits.empty())
             for (const std::string& j : r.jit_run) jits += " " + j;
+        skipped += r.jit_skipped.size();
+        if (explain)
+            for (const std::string& j : r.jit_skipped) std::printf("seed %llu skipped %s\n", seed, j.c_str());
         if (explain)
             for (const std::string& e : r.ill_examples)
                 std::printf("seed %llu ill-conditioned: %s\n", seed, e.c_str());
         if (r.problems.empty()) continue;
         ++failures;
+        std::fflush(stdout);
         std::string path = out_dir + "/randgen_" + std::to_string(seed) + ".sl";
         std::printf("seed %llu FAILED (%s):\n", seed, path.c_str());
         for (const std::string& p : r.problems) std::printf("  %s\n", p.c_str());
@@ -139,8 +159,8 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
     }
     std::printf("%zu programs in %.1f s, %zu failed; float vs double max scaled error %.3g; "
-                "%zu of %zu lanes ill-conditioned; JIT targets:%s (max error %.3g)\n",
+                "%zu of %zu lanes ill-conditioned; JIT targets:%s (max error %.3g, %zu runs skipped)\n",
                 programs, elapsed(), failures, max_error, ill, lanes, jits.empty() ? " none" : jits.c_str(),
-                max_jit_error);
+                max_jit_error, skipped);
     return failures ? 1 : 0;
 }

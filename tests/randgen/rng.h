@@ -11,15 +11,11 @@ namespace sljit::randgen {
 
 class Rng {
 public:
-    explicit Rng(uint64_t seed) : state_(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull) {}
+    // The seed goes through the output mix first: a plain multiple of the increment would
+    // make seed n + 1's stream seed n's shifted by one draw (nearly the same program).
+    explicit Rng(uint64_t seed) : state_(mix(seed ^ 0x632BE59BD9B4E019ull)) {}
 
-    uint64_t next() {
-        // splitmix64 (Steele, Lea, Flood: "Fast splittable pseudorandom number generators").
-        uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+    uint64_t next() { return mix(state_ += 0x9E3779B97F4A7C15ull); }
     // Uniform on [0, n); n > 0.
     size_t below(size_t n) { return static_cast<size_t>(next() % n); }
     // Uniform on [lo, hi], integers.
@@ -47,6 +43,14 @@ public:
     }
 
 private:
+    // splitmix64's output function (Steele, Lea, Flood: "Fast splittable pseudorandom
+    // number generators", 2014).
+    static uint64_t mix(uint64_t z) {
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+
     uint64_t state_;
 };
 
