@@ -25,12 +25,20 @@ bool reads_shader(const std::string& callee) {
 
 // Families whose exact kernels have the reference's bits (runtime/ABI.md "Precision
 // tiers") and whose interpreter built-in is that reference function: the JIT calls them
-// and stays bit-identical to the interpreter. SLEEF's math (sin, exp, pow…, within 2 ULP)
-// stays on the interpreter's implementation until the tests budget that difference.
+// and stays bit-identical to the interpreter.
 bool bit_exact_kernel(const std::string& callee) {
     for (const char* p : {"noise.", "pnoise.", "cellnoise.", "sqrt.f.f", "inversesqrt.f.f", "transform.p.mp",
                           "vtransform.v.mv", "ntransform.n.mn"})
         if (callee.rfind(p, 0) == 0) return true;
+    return false;
+}
+
+// SLEEF's math, within 2 ULP (3 for tan and log(x, base)) of the reference: only when the
+// compile allows approximate math (JitOptions::approximate_math).
+bool sleef_kernel(const std::string& callee) {
+    for (const char* name : {"sin.f.f", "cos.f.f", "tan.f.f", "asin.f.f", "acos.f.f", "atan.f.f", "atan.f.ff", "exp.f.f",
+                             "log.f.f", "log.f.ff", "pow.f.ff"})
+        if (callee == name) return true;
     return false;
 }
 
@@ -39,7 +47,8 @@ bool bit_exact_kernel(const std::string& callee) {
 bool Lowering::lower_kernel_call(const ir::Inst& inst) {
     if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || inst.mask != ir::kNoValue || !inst.has_result())
         return false;
-    if (!bit_exact_kernel(inst.name) || !rt::target_supported(kernel_target_)) return false;
+    if (!(bit_exact_kernel(inst.name) || (approximate_math_ && sleef_kernel(inst.name)))) return false;
+    if (!rt::target_supported(kernel_target_)) return false;
     rt::Kernel kernel = rt::find_kernel(kernel_target_, inst.name, rt::Precision::Exact);
     if (!kernel) return false;
     int32_t at = layout_.scratch;

@@ -10,8 +10,9 @@ namespace sljit::jit {
 using ir::Kind;
 using ir::Opcode;
 
-Lowering::Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels)
-    : program_(program), fn_(program.fn), layout_(program.layout), ops_(ops), kernel_target_(kernels) {
+Lowering::Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels, bool approximate_math)
+    : program_(program), fn_(program.fn), layout_(program.layout), ops_(ops), kernel_target_(kernels),
+      approximate_math_(approximate_math) {
     values_.resize(fn_.next_value);
     ir::walk(fn_, [&](const ir::Inst& i) {
         if (ir::is_call(i.op) && i.name.rfind("random.", 0) == 0)

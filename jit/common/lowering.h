@@ -17,8 +17,9 @@ namespace sljit::jit {
 class Lowering {
 public:
     // program.fn and program.layout are set; lowering adds call sites and strings.
-    // kernels: the runtime/simd target whose kernels the calls may use (W lanes).
-    Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels);
+    // kernels: the runtime/simd target whose kernels the calls may use (W lanes);
+    // approximate_math: also the SLEEF ones, within their ULP bounds (runtime/ABI.md).
+    Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels, bool approximate_math = false);
 
     // Each emits one function `void f(uint8_t* frame, RunState* state)`: every parameter
     // initializer in slot order, each followed by its override; then the body.
@@ -96,6 +97,7 @@ private:
     const FrameLayout& layout_;
     VectorOps& ops_;
     rt::Target kernel_target_;
+    bool approximate_math_;
     std::vector<ValueRegs> values_;
     std::vector<LoopLabels> loops_;
     std::vector<Label> fnblock_ends_;

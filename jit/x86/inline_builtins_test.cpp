@@ -1,6 +1,7 @@
 // The built-ins emitted inline (jit/common/inline_builtins.cpp) against the interpreter, bit
 // for bit, on edge inputs: ±0, halves, denormals, the smallest normal, huge values, ±inf, NaN.
 #include "jit/x86/test_support.h"
+#include "tools/grid.h"
 
 #include <limits>
 
@@ -59,6 +60,35 @@ TEST_P(InlineBuiltinsTest, BitExactOnEdgeInputs) {
 
 INSTANTIATE_TEST_SUITE_P(Targets, InlineBuiltinsTest, ::testing::ValuesIn(kTargets),
                          [](const auto& info) { return std::string(target_name(info.param)); });
+
+} // namespace
+} // namespace sljit::x86::testing
+
+namespace sljit::x86::testing {
+namespace {
+
+// JitOptions::approximate_math: SLEEF's kernels stand in for the interpreter's libm calls.
+// Tolerance 3e-7 relative (4 float ULP at most over [1, 2)): runtime/ABI.md bounds them
+// by 2 ULP (3 for tan) against the reference, and the interpreter's libm is within 1 ULP of
+// the same correctly rounded value; each result is stored unmodified, so nothing amplifies.
+TEST_P(InlineBuiltinsTest, ApproximateMathWithinItsUlpBound) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    ir::Function fn = compile_shader(R"(surface sleef(output varying color inverse = 0) {
+        float x = (s - 0.5) * 7, y = t * 3 + 0.1;
+        Ci = color(sin(x), cos(x), tan(x * 0.2));
+        Oi = color(exp(x), log(y), pow(y, x));
+        inverse = color(asin(s), acos(t), atan(x, y));
+    })");
+    std::vector<std::string> errors;
+    JitOptions approximate;
+    approximate.approximate_math = true;
+    auto shader = Shader::compile(fn, GetParam(), errors, approximate);
+    ASSERT_TRUE(shader) << (errors.empty() ? "" : errors[0]);
+    Batch want = cli::make_grid<float>({29, 11}), got = want;
+    ASSERT_TRUE(interp::run(fn, want, {}).empty());
+    ASSERT_TRUE(shader->run(got, {}).empty());
+    EXPECT_EQ(compare_batches(want, got, 3e-7), "");
+}
 
 } // namespace
 } // namespace sljit::x86::testing

@@ -70,7 +70,8 @@ const char* target_name(Target t) { return t == Target::Avx2 ? "avx2" : "avx512"
 
 Shader::~Shader() = default;
 
-std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::vector<std::string>& errors) {
+std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::vector<std::string>& errors,
+                                        const JitOptions& options) {
     const size_t first_error = errors.size();
     if (!fn.masked) errors.push_back("@" + fn.name + " has not been through the mask pass");
     for (const std::string& m : interp::missing_builtins(fn))
@@ -96,7 +97,8 @@ std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::v
     code.setErrorHandler(&collector);
     asmjit::x86::Compiler cc(&code);
     X86Ops ops(cc, t == Target::Avx512);
-    jit::Lowering lowering(program, ops, t == Target::Avx512 ? rt::Target::Avx512 : rt::Target::Avx2);
+    jit::Lowering lowering(program, ops, t == Target::Avx512 ? rt::Target::Avx512 : rt::Target::Avx2,
+                           options.approximate_math);
     lowering.lower_init();
     lowering.lower_body();
     if (!lowering.errors().empty()) {

@@ -24,13 +24,22 @@ enum class Target { Avx2, Avx512 };
 bool cpu_has(Target t);
 const char* target_name(Target t); // "avx2", "avx512"
 
+// What a compile may trade for speed.
+struct JitOptions {
+    // Also call runtime/simd's SLEEF kernels (sin, cos, tan, asin, acos, atan, exp, log, pow:
+    // within 2 ULP of the reference, 3 for tan and log(x, base), runtime/ABI.md) instead of the
+    // interpreter's bit-identical implementations.
+    bool approximate_math = false;
+};
+
 // A compiled shader. Immutable once compiled; run() is thread-safe (each run has its own
 // frame and state). The machine code is released when the Shader is destroyed.
 class Shader {
 public:
     // Null, with messages in `errors`, when the function cannot be compiled (not masked, a
     // built-in without implementation, a frame too large, the CPU lacks the target).
-    static std::unique_ptr<Shader> compile(const ir::Function& fn, Target t, std::vector<std::string>& errors);
+    static std::unique_ptr<Shader> compile(const ir::Function& fn, Target t, std::vector<std::string>& errors,
+                                           const JitOptions& options = {});
     ~Shader();
     Shader(const Shader&) = delete;
     Shader& operator=(const Shader&) = delete;
