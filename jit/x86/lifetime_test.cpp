@@ -48,6 +48,18 @@ TEST_P(LifetimeTest, TenThousandCompileDestroyCycles) {
 #endif
 }
 
+// The machine code is never in a page that is writable and executable at once.
+TEST_P(LifetimeTest, NoWritableExecutablePages) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    ir::Function fn = compile_shader("surface small() { Ci = s; }");
+    std::vector<std::string> errors;
+    auto shader = Shader::compile(fn, GetParam(), errors);
+    ASSERT_TRUE(shader);
+    std::ifstream maps("/proc/self/maps");
+    std::string line;
+    while (std::getline(maps, line)) EXPECT_EQ(line.find(" rwx"), std::string::npos) << line;
+}
+
 INSTANTIATE_TEST_SUITE_P(Targets, LifetimeTest, ::testing::ValuesIn(kTargets),
                          [](const auto& info) { return std::string(target_name(info.param)); });
 

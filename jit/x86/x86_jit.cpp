@@ -13,11 +13,15 @@ namespace sljit::x86 {
 
 namespace {
 
-// One runtime for the process; never destroyed, so no Shader outlives it. Its allocator
-// maps pages read-write to copy the code in, then read-execute (never writable and
-// executable at once, where the system allows dual mapping or protection changes).
+// One runtime for the process; never destroyed, so no Shader outlives it. Dual mapping:
+// the code is written through a read-write view of memory that is executed through a
+// separate read-execute view, so no page is ever writable and executable at once.
 asmjit::JitRuntime& runtime() {
-    static auto* rt = new asmjit::JitRuntime();
+    static auto* rt = [] {
+        asmjit::JitAllocator::CreateParams params{};
+        params.options = asmjit::JitAllocatorOptions::kUseDualMapping;
+        return new asmjit::JitRuntime(&params);
+    }();
     return *rt;
 }
 
