@@ -28,8 +28,7 @@ struct BenchArgs {
     GridSize grid{1024, 1024};
     std::vector<std::string> backends; // empty: every one that runs here
     std::vector<std::pair<std::string, std::string>> sets;
-    std::vector<ShaderSpec> lights;
-    std::optional<ShaderSpec> displacement, atmosphere;
+    GroupSpecs group;
     int compile_repeats = 25;
     int runs = 3;
     int threads = 1;
@@ -95,18 +94,7 @@ bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
         }
     } else if (arg == "--light" || arg == "--displacement" || arg == "--atmosphere") {
         std::string text = value();
-        ShaderSpec spec;
-        std::string error;
-        if (!a.bad && !parse_shader_spec(text, spec, error)) {
-            std::fprintf(stderr, "sljit --bench: %s %s: %s\n", arg.c_str(), text.c_str(), error.c_str());
-            a.bad = true;
-        } else if (arg == "--light") {
-            a.lights.push_back(std::move(spec));
-        } else if (arg == "--displacement") {
-            a.displacement = std::move(spec);
-        } else {
-            a.atmosphere = std::move(spec);
-        }
+        take_group_option(arg, text, "sljit --bench", a.group, a.bad);
     } else if (arg == "--repeat") {
         number(1, 100000, n);
         a.compile_repeats = int(n);
@@ -300,26 +288,12 @@ int cmd_bench(int argc, char** argv) {
         opts.params[name] = value;
     }
 
-    // The other shaders of the group, when there are any; the surface is then its surface.
+    // The other shaders of the group, when there are any; the surface is then its surface
+    // (with its parameters, once the link below has specialized it).
     std::optional<Group> group;
-    if (!a.lights.empty() || a.displacement || a.atmosphere) {
-        if (fn->kind != ir::ShaderKind::Surface) {
-            std::fprintf(stderr, "sljit --bench: --light, --displacement and --atmosphere go with "
-                                 "a surface shader\n");
-            return 2;
-        }
-        group.emplace();
-        for (const ShaderSpec& spec : a.lights)
-            if (!load_group_shader(spec, ir::ShaderKind::Light, "--light", a.common,
-                                   group->lights.emplace_back()))
-                return 1;
-        if (a.displacement && !load_group_shader(*a.displacement, ir::ShaderKind::Displacement,
-                                                 "--displacement", a.common, group->displacement.emplace()))
-            return 1;
-        if (a.atmosphere && !load_group_shader(*a.atmosphere, ir::ShaderKind::Volume,
-                                               "--atmosphere", a.common, group->atmosphere.emplace()))
-            return 1;
-    }
+    if (!a.group.empty() && !load_group(a.group, GroupShader{*fn, {}}, a.common, "sljit --bench",
+                                        group.emplace()))
+        return 2;
 
     // The link step, timed over the same repetitions; what it leaves out is reported. In a
     // group the other shaders may read any output (message passing), so all are kept.
@@ -344,13 +318,8 @@ int cmd_bench(int argc, char** argv) {
         link.us = summarize(us);
         link.left_out = describe(report);
         fn = &linked;
-        if (group)
-            for (GroupShader& light : group->lights) {
-                link::LinkReport r = link::link_shader(
-                    light.function, link_options(light.function, light.params, nullptr));
-                for (const std::string& e : r.errors) std::fprintf(stderr, "sljit --bench: %s\n", e.c_str());
-                if (!r.errors.empty()) return 1;
-            }
+        // The other members (the surface is replaced by the linked one below).
+        if (group && !link_group(*group, "sljit --bench")) return 1;
     }
     if (group) {
         group->surface = GroupShader{*fn, std::move(opts.params)};

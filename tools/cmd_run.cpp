@@ -31,8 +31,7 @@ struct RunArgs {
     std::string image_path; // -o
     std::vector<std::string> vars = {"Ci"};
     std::vector<std::pair<std::string, std::string>> sets;
-    std::vector<ShaderSpec> lights;
-    std::optional<ShaderSpec> displacement, atmosphere;
+    GroupSpecs group;
     uint32_t seed = 0;
     int threads = 1;
     bool specialize = true; // the link step; --no-specialize runs the generic code
@@ -78,7 +77,10 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
         }
         return argv[++i];
     };
-    if (arg == "--grid") {
+    if (arg == "--light" || arg == "--displacement" || arg == "--atmosphere") {
+        std::string text = value();
+        take_group_option(arg, text, "sljit run", a.group, a.bad);
+    } else if (arg == "--grid") {
         std::string g = value();
         if (!a.bad && !parse_grid(g, a.grid)) {
             std::fprintf(stderr, "sljit run: --grid wants WxH (1..16384 each), not '%s'\n", g.c_str());
@@ -107,19 +109,6 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
         a.specialize = false;
     } else if (arg == "--seed") {
         a.seed = static_cast<uint32_t>(std::strtoul(value().c_str(), nullptr, 10));
-    } else if (arg == "--light" || arg == "--displacement" || arg == "--atmosphere") {
-        std::string text = value();
-        ShaderSpec spec;
-        std::string error;
-        if (a.bad) return true;
-        if (!parse_shader_spec(text, spec, error)) {
-            std::fprintf(stderr, "sljit run: %s %s\n", arg.c_str(), error.c_str());
-            a.bad = true;
-        } else if (arg == "--light") {
-            a.lights.push_back(std::move(spec));
-        } else {
-            (arg == "--displacement" ? a.displacement : a.atmosphere) = std::move(spec);
-        }
     } else if (arg == "--set") {
         std::string s = value();
         size_t eq = s.find('=');
@@ -226,50 +215,18 @@ int cmd_run(int argc, char** argv) {
         opts.params[name] = value;
     }
     std::optional<Group> group;
-    if (!a.lights.empty() || a.displacement || a.atmosphere) {
-        if (fn->kind != ir::ShaderKind::Surface) {
-            std::fprintf(stderr,
-                         "sljit run: --light, --displacement and --atmosphere go with a surface "
-                         "shader; @%s is a %s shader\n",
-                         fn->name.c_str(), ir::shader_kind_name(fn->kind));
+    if (!a.group.empty()) {
+        if (!load_group(a.group, GroupShader{*fn, std::move(opts.params)}, a.common, "sljit run",
+                        group.emplace()))
             return 2;
-        }
-        group.emplace();
-        group->surface = GroupShader{*fn, std::move(opts.params)};
         opts.params.clear();
-        for (const ShaderSpec& spec : a.lights)
-            if (!load_group_shader(spec, ir::ShaderKind::Light, "--light", a.common,
-                                   group->lights.emplace_back()))
-                return 1;
-        if (a.displacement &&
-            !load_group_shader(*a.displacement, ir::ShaderKind::Displacement, "--displacement",
-                               a.common, group->displacement.emplace()))
-            return 1;
-        if (a.atmosphere && !load_group_shader(*a.atmosphere, ir::ShaderKind::Volume,
-                                               "--atmosphere", a.common, group->atmosphere.emplace()))
-            return 1;
     }
     // The link step: each shader specialized for its instance values. Alone, the surface keeps
     // only the outputs of --vars; in a group every output stays (message passing reads them).
     ir::Function linked = *fn;
-    if (a.specialize) {
-        auto link_one = [&](ir::Function& f, const ParamMap& params, const std::vector<std::string>* outs) {
-            link::LinkReport r = link::link_shader(f, link_options(f, params, outs));
-            for (const std::string& e : r.errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
-            return r.errors.empty();
-        };
-        bool ok = true;
-        if (group) {
-            for (GroupShader* s : {group->displacement ? &*group->displacement : nullptr,
-                                   group->surface ? &*group->surface : nullptr,
-                                   group->atmosphere ? &*group->atmosphere : nullptr})
-                if (s) ok = link_one(s->function, s->params, nullptr) && ok;
-            for (GroupShader& l : group->lights) ok = link_one(l.function, l.params, nullptr) && ok;
-        } else {
-            ok = link_one(linked, opts.params, &a.vars);
-        }
-        if (!ok) return 1;
-    }
+    if (a.specialize && !(group ? link_group(*group, "sljit run")
+                                : link_shader_for(linked, opts.params, &a.vars, "sljit run")))
+        return 1;
     std::vector<std::string> errors;
     std::unique_ptr<CompiledShader> shader = group ? compile_group_for_backend(a.backend, *group, errors)
                                                    : compile_for_backend(a.backend, linked, errors);

@@ -66,4 +66,43 @@ bool load_group_shader(const ShaderSpec& spec, ir::ShaderKind kind, const char* 
     return true;
 }
 
+bool take_group_option(const std::string& arg, const std::string& value, const char* command,
+                       GroupSpecs& specs, bool& bad) {
+    if (arg != "--light" && arg != "--displacement" && arg != "--atmosphere") return false;
+    if (bad) return true;
+    ShaderSpec spec;
+    std::string error;
+    if (!parse_shader_spec(value, spec, error)) {
+        std::fprintf(stderr, "%s: %s %s\n", command, arg.c_str(), error.c_str());
+        bad = true;
+    } else if (arg == "--light") {
+        specs.lights.push_back(std::move(spec));
+    } else {
+        (arg == "--displacement" ? specs.displacement : specs.atmosphere) = std::move(spec);
+    }
+    return true;
+}
+
+bool load_group(const GroupSpecs& specs, GroupShader surface, const CommonOptions& common,
+                const char* command, Group& out) {
+    if (surface.function.kind != ir::ShaderKind::Surface) {
+        std::fprintf(stderr, "%s: --light, --displacement and --atmosphere go with a surface "
+                             "shader; @%s is a %s shader\n",
+                     command, surface.function.name.c_str(), ir::shader_kind_name(surface.function.kind));
+        return false;
+    }
+    out = Group();
+    out.surface = std::move(surface);
+    for (const ShaderSpec& spec : specs.lights)
+        if (!load_group_shader(spec, ir::ShaderKind::Light, "--light", common, out.lights.emplace_back()))
+            return false;
+    if (specs.displacement && !load_group_shader(*specs.displacement, ir::ShaderKind::Displacement,
+                                                 "--displacement", common, out.displacement.emplace()))
+        return false;
+    if (specs.atmosphere && !load_group_shader(*specs.atmosphere, ir::ShaderKind::Volume,
+                                               "--atmosphere", common, out.atmosphere.emplace()))
+        return false;
+    return true;
+}
+
 } // namespace sljit::cli

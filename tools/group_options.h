@@ -6,6 +6,7 @@
 
 #include "jit/group.h"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,5 +30,23 @@ bool parse_shader_spec(const std::string& text, ShaderSpec& out, std::string& er
 // them. `option` names the flag in messages. False after printing why.
 bool load_group_shader(const ShaderSpec& spec, ir::ShaderKind kind, const char* option,
                        const CommonOptions& common, GroupShader& out);
+
+// All three options of one command line.
+struct GroupSpecs {
+    std::vector<ShaderSpec> lights;
+    std::optional<ShaderSpec> displacement, atmosphere;
+    bool empty() const { return lights.empty() && !displacement && !atmosphere; }
+};
+
+// Takes `arg` and its `value` when `arg` is --light, --displacement or --atmosphere (returns
+// false when it is none of them). A malformed value is reported, prefixed by `command`, and
+// sets `bad`.
+bool take_group_option(const std::string& arg, const std::string& value, const char* command,
+                       GroupSpecs& specs, bool& bad);
+
+// The group around `surface` (a surface shader with its instance values): the shaders of
+// `specs`, each loaded as load_group_shader does. False after printing why.
+bool load_group(const GroupSpecs& specs, GroupShader surface, const CommonOptions& common,
+                const char* command, Group& out);
 
 } // namespace sljit::cli

@@ -1,6 +1,8 @@
 // Command-line settings to link options, and the link report as one line.
 #include "tools/link_options.h"
 
+#include <cstdio>
+
 namespace sljit::cli {
 
 link::LinkOptions link_options(const ir::Function& fn,
@@ -16,6 +18,24 @@ link::LinkOptions link_options(const ir::Function& fn,
     }
     if (outputs) o.outputs = *outputs;
     return o;
+}
+
+bool link_shader_for(ir::Function& fn, const std::map<std::string, interp::ParamValue>& params,
+                     const std::vector<std::string>* outputs, const char* command,
+                     link::LinkReport* report) {
+    link::LinkReport r = link::link_shader(fn, link_options(fn, params, outputs));
+    for (const std::string& e : r.errors) std::fprintf(stderr, "%s: %s\n", command, e.c_str());
+    bool ok = r.errors.empty();
+    if (report) *report = std::move(r);
+    return ok;
+}
+
+bool link_group(Group& group, const char* command) {
+    bool ok = true;
+    for (std::optional<GroupShader>* s : {&group.displacement, &group.surface, &group.atmosphere})
+        if (*s) ok = link_shader_for((*s)->function, (*s)->params, nullptr, command) && ok;
+    for (GroupShader& l : group.lights) ok = link_shader_for(l.function, l.params, nullptr, command) && ok;
+    return ok;
 }
 
 std::vector<std::string> default_outputs(ir::ShaderKind kind) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "frontend/link/link.h"
+#include "jit/group.h"
 #include "jit/interp/interpreter.h"
 
 #include <map>
@@ -16,6 +17,16 @@ namespace sljit::cli {
 link::LinkOptions link_options(const ir::Function& fn,
                                const std::map<std::string, interp::ParamValue>& params,
                                const std::vector<std::string>* outputs);
+
+// Links `fn` for `params`, keeping `outputs` (null: every output); prints the errors after
+// `command` and returns false when there are any. `report`, when given, receives the account.
+bool link_shader_for(ir::Function& fn, const std::map<std::string, interp::ParamValue>& params,
+                     const std::vector<std::string>* outputs, const char* command,
+                     link::LinkReport* report = nullptr);
+
+// Links every shader of a group for its own instance values. Every output stays: another
+// member of the group may read it by message passing.
+bool link_group(Group& group, const char* command);
 
 // What the renderer reads after a shader of this kind ran: Ci, Oi for surfaces and volumes,
 // P and N for displacements, Cl, Ol (and L) for lights.
