@@ -6,7 +6,10 @@
 
 #include "jit/common/call_fallback.h"
 
+#include "runtime/ref/spline.h"
+
 #include <algorithm>
+#include <optional>
 
 namespace sljit::jit {
 
@@ -71,8 +74,46 @@ bool Lowering::lower_kernel_call(const ir::Inst& inst) {
     return true;
 }
 
+// spline([basis,] value, knot…) with the knots as arguments (not an array slot): the value
+// and the knots are the kernel's block in call order (runtime/ABI.md "spline"). A basis must
+// be a constant the runtime knows; an unknown one warns at run time, so it stays a fallback.
+bool Lowering::lower_spline_kernel(const ir::Inst& inst) {
+    const std::string& name = inst.name;
+    if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || !inst.has_result() || name.rfind("spline.", 0) != 0 ||
+        name.size() < 10 || name.back() != '_' || !rt::target_supported(kernel_target_))
+        return false;
+    const bool named = name[9] == 's'; // spline.R.s…: the basis comes first
+    ref::SplineBasis basis = ref::kDefaultSplineBasis;
+    if (named) {
+        const ValueRegs& b = regs(inst.ops[0]);
+        if (!b.is_const || !b.const_string) return false;
+        std::optional<ref::SplineBasis> known = ref::find_spline_basis(*b.const_string);
+        if (!known) return false;
+        basis = *known;
+    }
+    const bool triple = inst.type.kind == Kind::V3;
+    rt::SplineKernel kernel = rt::find_spline_kernel(kernel_target_, basis, triple, rt::Precision::Exact);
+    const size_t first = named ? 1 : 0;
+    if (!kernel || inst.ops.size() < first + 2) return false;
+    const int kc = triple ? 3 : 1;
+    for (size_t k = first + 1; k < inst.ops.size(); ++k)
+        if (ir::component_count(regs(inst.ops[k]).kind) != kc) return false;
+    const size_t knots = inst.ops.size() - first - 1;
+    const int32_t in_bytes = int32_t((1 + knots * size_t(kc)) * size_t(layout_.lane_bytes()));
+    const int32_t out = (layout_.scratch + in_bytes + 63) & ~63;
+    if (uint32_t(out + kc * layout_.lane_bytes() - layout_.scratch) > layout_.scratch_bytes) return false;
+    int32_t at = layout_.scratch;
+    for (size_t k = first; k < inst.ops.size(); ++k) {
+        spill_value(inst.ops[k], regs(inst.ops[k]).type, at);
+        at += ir::component_count(regs(inst.ops[k]).kind) * layout_.lane_bytes();
+    }
+    ops_.call_counted_kernel(kernel, layout_.scratch, out, uint32_t(knots));
+    reload_result(inst, out);
+    return true;
+}
+
 void Lowering::lower_call(const ir::Inst& inst) {
-    if (lower_inline_builtin(inst) || lower_kernel_call(inst)) return;
+    if (lower_inline_builtin(inst) || lower_kernel_call(inst) || lower_spline_kernel(inst)) return;
     const auto& table = interp::builtin_table<float>();
     auto it = table.find(inst.name);
     if (it == table.end()) return fail("no implementation of built-in @" + inst.name);

@@ -89,6 +89,8 @@ private:
     void reload_result(const ir::Inst& inst, int32_t offset);
     // A pure call with a runtime kernel (runtime/simd/kernels.h): true when emitted.
     bool lower_kernel_call(const ir::Inst& inst);
+    // spline with knots as arguments and a basis known now: the runtime's spline kernel.
+    bool lower_spline_kernel(const ir::Inst& inst);
     // inline_builtins.cpp: true when the callee was emitted inline.
     bool lower_inline_builtin(const ir::Inst& inst);
 

@@ -32,8 +32,10 @@ enum class MaskOp { And, AndNot, Or, Xor };  // AndNot is a & ~b
 
 // A C++ helper the generated code calls: (block frame, run state, call-site index).
 using HelperFn = void (*)(uint8_t* frame, void* state, uint32_t site);
-// A runtime kernel (runtime/ABI.md): W-lane argument and result blocks.
+// A runtime kernel (runtime/ABI.md): W-lane argument and result blocks; spline's also takes
+// its knot count.
 using KernelFn = void (*)(const float* in, float* out);
+using CountedKernelFn = void (*)(const float* in, float* out, uint32_t count);
 
 // Memory operands are byte offsets from the block frame's base (frame_layout.h): a vector
 // occupies W * 4 bytes there, a mask W * 4 bytes (0 or ~0 per lane), a pointer 8 bytes.
@@ -101,6 +103,7 @@ public:
     virtual void call_helper(HelperFn fn, uint32_t site) = 0;
     // Calls fn(frame + in, frame + out), both 64-byte aligned.
     virtual void call_kernel(KernelFn fn, int32_t in, int32_t out) = 0;
+    virtual void call_counted_kernel(CountedKernelFn fn, int32_t in, int32_t out, uint32_t count) = 0;
 };
 
 } // namespace sljit::jit

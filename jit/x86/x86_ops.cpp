@@ -187,4 +187,16 @@ void X86Ops::call_kernel(jit::KernelFn fn, int32_t in, int32_t out) {
     call->setArg(1, b);
 }
 
+void X86Ops::call_counted_kernel(jit::CountedKernelFn fn, int32_t in, int32_t out, uint32_t count) {
+    Gp a = cc_.newIntPtr(), b = cc_.newIntPtr();
+    cc_.lea(a, ptr(frame_, in));
+    cc_.lea(b, ptr(frame_, out));
+    InvokeNode* call;
+    cc_.invoke(&call, imm(reinterpret_cast<void*>(fn)),
+               FuncSignatureT<void, const float*, float*, uint32_t>(CallConvId::kHost));
+    call->setArg(0, a);
+    call->setArg(1, b);
+    call->setArg(2, imm(count));
+}
+
 } // namespace sljit::x86

@@ -68,6 +68,7 @@ public:
 
     void call_helper(jit::HelperFn fn, uint32_t site) override;
     void call_kernel(jit::KernelFn fn, int32_t in, int32_t out) override;
+    void call_counted_kernel(jit::CountedKernelFn fn, int32_t in, int32_t out, uint32_t count) override;
 
 private:
     using Vec = asmjit::x86::Vec;
