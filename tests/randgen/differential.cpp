@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 
 namespace sljit::randgen {
@@ -21,11 +22,11 @@ namespace sljit::randgen {
 namespace {
 
 constexpr size_t kMaxMessages = 4; // per comparison: enough to see the pattern
-// A quantity that is pure rounding noise (the dot product of two vectors orthogonal by
-// construction) flips its sign at random under each perturbation: six runs miss such a
-// lane with probability 1/64. Amplitudes alternate 1e-6 and 1e-5 relative (8 and 80 float
-// ulps), the second for comparisons near a threshold after long chains of roundings.
-constexpr uint64_t kPerturbedRuns = 6;
+// Perturbed runs (DiffOptions::perturbed_runs, 6): a quantity that is pure rounding noise
+// (the dot product of two vectors orthogonal by construction) flips its sign at random under
+// each, so six runs miss such a lane with probability 1/64. Amplitudes alternate 1e-6 and
+// 1e-5 relative (8 and 80 float ulps), the second for comparisons near a threshold after
+// long chains of roundings.
 const std::set<std::string> kPerturbed = {"s", "t", "u", "v", "P", "N", "Ng", "I", "Cs", "Os",
                                           "dPdu", "dPdv"};
 
@@ -122,6 +123,30 @@ BatchD perturbed(const BatchD& b, uint64_t salt, double amplitude) {
             }
     }
     return p;
+}
+
+// The same perturbation for the program's own constants, so that uniform computations
+// (parameter defaults, literals) are tested for conditioning too. Integers stay: they are
+// loop bounds, indices and component numbers, exact in both precisions.
+ir::Function with_perturbed_constants(const ir::Function& fn, uint64_t salt, double amplitude) {
+    ir::Function out = fn;
+    ir::walk(out, [&](ir::Inst& inst) {
+        if (inst.op != ir::Opcode::Const) return;
+        for (float& x : inst.fimm) {
+            if (x == std::floor(x)) continue;
+            // The factor depends on the value, so equal literals stay equal (x = 0.3 …
+            // x == 0.3 holds in float and in double alike).
+            uint32_t bits;
+            std::memcpy(&bits, &x, sizeof bits);
+            uint64_t h = (salt * 0xD1B54A32D192ED03ull) ^ bits;
+            h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+            h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+            h ^= h >> 31;
+            double r = double(h >> 11) * 0x1.0p-53 * 2 - 1;
+            x = float(double(x) * (1 + amplitude * r));
+        }
+    });
+    return out;
 }
 
 double scaled_error(double a, double ref) {
@@ -311,9 +336,11 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
     BatchD d = to_double(inputs);
     add_errors("double interpreter", interp::run(fn, d, ro), r);
     std::vector<BatchD> moved;
-    for (uint64_t salt = 1; salt <= kPerturbedRuns && r.problems.empty(); ++salt) {
-        moved.push_back(perturbed(to_double(inputs), salt, salt % 2 ? 1e-6 : 1e-5));
-        add_errors("perturbed double interpreter", interp::run(fn, moved.back(), ro), r);
+    for (uint64_t salt = 1; salt <= uint64_t(options.perturbed_runs) && r.problems.empty(); ++salt) {
+        double amplitude = salt % 2 ? 1e-6 : 1e-5;
+        moved.push_back(perturbed(to_double(inputs), salt, amplitude));
+        ir::Function moved_fn = with_perturbed_constants(fn, salt, amplitude);
+        add_errors("perturbed double interpreter", interp::run(moved_fn, moved.back(), ro), r);
     }
     if (!r.problems.empty()) return r;
 

@@ -23,6 +23,7 @@ struct DiffOptions {
     // (transcendental functions); elsewhere they must agree bit for bit.
     double jit_tolerance = 1e-4;
     bool compare_unoptimized = false; // also run the program compiled without the IR passes
+    int perturbed_runs = 6;           // see run_differential; 0 (cheaper): every lane compared
     bool run_jit = true;
 };
 
@@ -43,8 +44,8 @@ struct DiffResult {
 // Conditioning: a generated program may compare or floor a value that lands within
 // rounding of the threshold, or feed cellnoise a coordinate near an integer; there float and
 // double legitimately disagree by O(1). Such lanes are found without knowing the program:
-// the double interpreter reruns six times on inputs moved by up to 1e-6 or 1e-5 relative
-// (a few dozen float ulps); a lane whose outputs then move by more than the tolerance is
+// the double interpreter reruns six times on inputs, and non-integer constants of the
+// program, moved by up to 1e-6 or 1e-5 relative (a few dozen float ulps); a lane whose outputs then move by more than the tolerance is
 // ill-conditioned and left out of the float-vs-double and approximate JIT comparisons (and
 // counted). Bit-exact JIT comparisons cover every lane.
 DiffResult run_differential(const std::string& source, const DiffOptions& options);

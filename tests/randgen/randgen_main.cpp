@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
             DiffOptions cheap = all; // only what reproduces this kind of problem
             cheap.run_jit = kind != "float vs double" && kind != "unoptimized";
             cheap.compare_unoptimized = kind == "unoptimized";
+            if (kind == "unoptimized") cheap.perturbed_runs = 0; // bit-exact: conditioning is moot
             std::string small = minimize(text.str(), [&](const std::string& candidate) {
                 DiffResult c = run_differential(candidate, cheap);
                 return c.compiled == r.compiled && problem_kind(c) == kind;
