@@ -91,6 +91,9 @@ private:
     bool lower_kernel_call(const ir::Inst& inst);
     // spline with knots as arguments and a basis known now: the runtime's spline kernel.
     bool lower_spline_kernel(const ir::Inst& inst);
+    // filterstep(edge, s1, s2, ["filter", name,] ["width", w]) with constant parameter names
+    // and filter: the runtime's filterstep kernel.
+    bool lower_filterstep_kernel(const ir::Inst& inst);
     // inline_builtins.cpp: true when the callee was emitted inline.
     bool lower_inline_builtin(const ir::Inst& inst);
 
