@@ -84,6 +84,9 @@ sljit_golden(metal ${STD}/metal.sl ARGS ${SURFACE_VARS})
 sljit_golden(plastic ${STD}/plastic.sl ARGS ${SURFACE_VARS})
 sljit_golden(null ${STD}/null.sl ARGS --vars P,N)
 sljit_golden(fog ${STD}/fog.sl ARGS ${SURFACE_VARS} --set distance=1.5 --set background=0.2,0.3,0.4)
+# depth() maps RI's default clipping range (1e-10 to 1e30) to [0, 1]: at z = 1 it is 1e-30, so
+# maxdistance = 2e-30 puts every point half way to the background (pins the formula).
+sljit_golden(depthcue ${STD}/depthcue.sl ARGS ${SURFACE_VARS} --set maxdistance=2e-30 --set background=1,0.5,0)
 # Lights on their own, at the grid's points as surface points: Cl, and L where illuminate sets it.
 sljit_golden(ambientlight ${STD}/ambientlight.sl ARGS --vars Cl --set intensity=0.7)
 sljit_golden(distantlight ${STD}/distantlight.sl ARGS --vars Cl)
@@ -113,6 +116,8 @@ foreach(surface matte metal plastic)
     sljit_golden(lit_${surface} ${STD}/${surface}.sl ARGS ${SURFACE_VARS} ${LIGHTS})
 endforeach()
 sljit_golden(lit_seed_diffuse_sl ${SEED}/diffuse_sl.sl ARGS ${SURFACE_VARS} ${LIGHTS})
+# glass traces rays; the grid has no scene, so trace() is black and only the highlight stays.
+sljit_golden(lit_glass ${CLASSIC}/glass.sl ARGS ${SURFACE_VARS} ${LIGHTS})
 sljit_golden(lit_seed_diffuse_sl_either_way ${SEED}/diffuse_sl.sl
              ARGS ${SURFACE_VARS} ${LIGHTS} -DEITHER_WAY)
 # Classic surfaces; brick, celltiles, checker, screen, stripes filter with Du/Dv and the
