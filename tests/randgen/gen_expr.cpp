@@ -419,12 +419,25 @@ Expr Generator::gen_cond(int depth, bool uniform) {
     switch (rng_.weighted({12, 3, 2, 3, 3, 2})) {
     case 0: {
         Expr a = gen_float(d, uniform), b = gen_float(d, uniform);
-        const char* op = rng_.pick({"<", "<=", ">", ">=", "==", "!="});
-        return op2(a, op, b, Ty::Bool, 1);
+        if (rng_.chance(0.15)) {
+            // Equality only where both precisions are exact: a counter against an integer.
+            // Of computed values it is a rounding coincidence (length(normalize(N)) == 1
+            // holds in float and not in double).
+            auto counters = visible([&](const Var& v) {
+                return v.name[0] == 'i' && !v.writable && !v.is_global && (!uniform || !v.varying);
+            });
+            if (!counters.empty()) {
+                const Var* c = rng_.pick(counters);
+                return {"(" + c->name + (rng_.chance(0.5) ? " == " : " != ") +
+                            std::to_string(rng_.between(0, 4)) + ")",
+                        Ty::Bool, c->varying, 1};
+            }
+        }
+        return op2(a, rng_.pick({"<", "<=", ">", ">="}), b, Ty::Bool, 1);
     }
-    case 1: {
+    case 1: { // triples compared as they are, not as computed (see above)
         Ty t = rng_.pick({Ty::Point, Ty::Color});
-        Expr a = gen_triple(t, d, uniform), b = gen_triple(t, d, uniform);
+        Expr a = gen_triple(t, 0, uniform), b = gen_triple(t, 0, uniform);
         return op2(a, rng_.chance(0.5) ? "==" : "!=", b, Ty::Bool, 1);
     }
     case 2: {
