@@ -17,19 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Files whose lowering aborts in the frontend today (a displacement shader storing P:
-// "Builder misuse: store: no such slot"), so no backend can be run on them.
-bool frontend_aborts(const std::string& file) {
-    return file.ends_with("builtins/calculatenormal.sl") || file.ends_with("syntax/kind_displacement.sl");
-}
-
 std::vector<std::string> shader_files() {
     const fs::path root = SLJIT_SOURCE_DIR;
     std::vector<std::string> files;
     for (const char* dir : {"tests/shaders", "shadeops/shaders", "tests/filetests"})
         for (const auto& e : fs::recursive_directory_iterator(root / dir))
             if (e.is_regular_file() && e.path().extension() == ".sl" &&
-                e.path().string().find("/include/") == std::string::npos && !frontend_aborts(e.path().string()))
+                e.path().string().find("/include/") == std::string::npos)
                 files.push_back(fs::relative(e.path(), root).string());
     std::sort(files.begin(), files.end());
     return files;
