@@ -58,11 +58,11 @@ private:
                 for (const SlotArg& a : i.slot_args)
                     if (!a.out) v = v || slot_varying(a.slot);
                 for (const SlotArg& a : i.slot_args)
-                    if (a.out && (v || divergent)) changed = make_varying(a.slot) || changed;
+                    if (a.out && (v || divergent)) changed = make_varying(a.slot, divergent) || changed;
                 break;
             case Opcode::Store:
             case Opcode::StoreElem:
-                if (v || divergent) changed = make_varying(i.slot) || changed;
+                if (v || divergent) changed = make_varying(i.slot, divergent) || changed;
                 break;
             default: break;
             }
@@ -76,13 +76,17 @@ private:
 
     bool slot_varying(SlotId s) const { return s < slot_varying_.size() && slot_varying_[s]; }
 
-    bool make_varying(SlotId s) {
+    // `divergent`: the store stands under varying control flow (not merely a varying value).
+    bool make_varying(SlotId s, bool divergent) {
         if (s >= slot_varying_.size() || slot_varying_[s]) return false;
         if (fn_.slots[s].kind != SlotKind::Local) return false; // the verifier reports it
         if (fn_.slots[s].type.kind == Kind::Str) return false;  // ditto: strings are uniform
-        // A local the source declared uniform stays so: stored in a loop or lighting body it
-        // counts iterations; a varying value stored into it is the verifier's to report.
-        if (declared_uniform_[s]) return false;
+        // A local the source declared uniform but stores under varying control flow (a loop
+        // counter of a loop with a varying condition, a sum in an illuminance body) becomes
+        // varying: each point then counts its own iterations, so the result does not depend
+        // on which points a backend runs together (IR.md §9). A varying value stored into a
+        // uniform local without divergence is the checker's and the verifier's to report.
+        if (declared_uniform_[s] && !divergent) return false;
         slot_varying_[s] = true;
         return true;
     }
@@ -121,8 +125,8 @@ private:
 // guarantees: a value is varying iff an operand is, it loads a varying slot, or it is a
 //   kCallVarying call, mask op or blend; a local is varying iff it is stored a varying
 //   value (or at a varying index) or stored under varying control flow (divergence.h).
-//   Declared-varying locals may become uniform; declared-uniform locals stay uniform
-//   (a store in a masked loop or lighting body counts iterations, IR.md §9); params and
+//   Declared-varying locals may become uniform; declared-uniform locals stay uniform unless
+//   stored under varying control flow (then they count per point, IR.md §9); params and
 //   globals keep their declared types. Least fixed point.
 bool run_uniformity(Function& fn) {
     if (fn.masked) return false;
