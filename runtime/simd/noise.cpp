@@ -167,7 +167,8 @@ template <int D, Precision P> VF gradient_noise(const Corners<D>& c, uint32_t se
 #pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
         VF w = fade<P>(c.frac[d]);
-#pragma GCC unroll 8
+        // No unroll pragma here: unoptimised (asan) builds warn that they ignore it, and at
+        // -O2 the constant trip count unrolls by itself.
         for (int k = 0; k < (1 << (D - d - 1)); ++k)
             value[k] = lerp<P>(w, value[2 * k], value[2 * k + 1]);
     }
