@@ -334,6 +334,10 @@ void Checker::check_index(Expr& e, Scope& scope) {
         return;
     }
     e.type = base.type.element();
+    // Strings are uniform (IR.md §3): a per-point choice among them has no representation.
+    if (e.type.is_string() && index.varying)
+        error(index.loc, "a string array needs a uniform index: strings are the same on every "
+                         "point, and this index varies");
     double k;
     if (base.type.array_length > 0 && constant_float(index, k) &&
         (k < 0 || k >= base.type.array_length))
