@@ -6,3 +6,11 @@ target_link_libraries(sljit_stability_cases PUBLIC sljit_runtime_ref)
 add_executable(sljit_stability_tests stability_test.cpp)
 target_link_libraries(sljit_stability_tests PRIVATE sljit_stability_cases sljit_interp GTest::gtest_main)
 gtest_discover_tests(sljit_stability_tests DISCOVERY_TIMEOUT 60)
+
+# The same cases through the SIMD kernels, on every target the CPU runs (runtime/simd).
+if(TARGET sljit_runtime_simd)
+    add_executable(sljit_kernel_stability_tests kernel_stability_test.cpp)
+    target_link_libraries(sljit_kernel_stability_tests PRIVATE sljit_stability_cases sljit_runtime_simd
+                          GTest::gtest_main)
+    gtest_discover_tests(sljit_kernel_stability_tests DISCOVERY_TIMEOUT 60)
+endif()
