@@ -55,9 +55,11 @@ interp::RunOptions run_options(const ir::Function& fn, size_t first, size_t coun
     interp::RunOptions o;
     o.seed = seed;
     o.first_point_index = uint32_t(first);
-    o.spaces["object"] = space({0, 0, 1}, 0.5, 1.2, {0.3, -0.2, 0.5});
-    o.spaces["world"] = space({1, 0, 0}, 1.1, 0.9, {-0.5, 0.25, 1});
-    o.spaces["shader"] = space({1, 1, 0}, 0.3, 1.1, {0.1, 0.4, -0.3});
+    // Axes off the coordinate axes: no matrix entry is 0, which float and double might
+    // round to either side of in an inverse (comp(matrix "world" 1, 0, 1) >= 0).
+    o.spaces["object"] = space({0.2, 0.3, 1}, 0.5, 1.2, {0.3, -0.2, 0.5});
+    o.spaces["world"] = space({1, 0.4, 0.1}, 1.1, 0.9, {-0.5, 0.25, 1});
+    o.spaces["shader"] = space({1, 1, 0.3}, 0.3, 1.1, {0.1, 0.4, -0.3});
     // Varying input parameters get a value per point, so they really vary.
     for (size_t k = 0; k < fn.slots.size(); ++k) {
         const ir::Slot& s = fn.slots[k];
@@ -340,7 +342,11 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
         double amplitude = salt % 2 ? 1e-6 : 1e-5;
         moved.push_back(perturbed(to_double(inputs), salt, amplitude));
         ir::Function moved_fn = with_perturbed_constants(fn, salt, amplitude);
-        add_errors("perturbed double interpreter", interp::run(moved_fn, moved.back(), ro), r);
+        interp::RunOptions moved_ro = ro;
+        for (auto& [name, m] : moved_ro.spaces) // the named spaces move too
+            for (size_t k = 0; k < m.size(); ++k)
+                if (m[k] != 0 && m[k] != 1) m[k] *= float(1 + amplitude * (k % 2 ? 0.7 : -0.6));
+        add_errors("perturbed double interpreter", interp::run(moved_fn, moved.back(), moved_ro), r);
     }
     if (!r.problems.empty()) return r;
 
