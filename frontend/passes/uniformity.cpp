@@ -10,53 +10,6 @@ using namespace ir;
 
 namespace {
 
-// The locals whose value reaches a string (an operand of an instruction with a string result,
-// or the index of a string array): strings are always uniform, so such a local must stay
-// uniform even where a store under varying control flow would otherwise make it varying.
-// A backward slice over values and slots, to the fixed point.
-std::vector<bool> slots_feeding_strings(const Function& fn) {
-    std::vector<const Inst*> def(fn.next_value, nullptr);
-    std::vector<std::vector<const Inst*>> writers(fn.slots.size());
-    walk(fn, [&](const Inst& i) {
-        if (i.has_result() && i.result < def.size()) def[i.result] = &i;
-        if ((i.op == Opcode::Store || i.op == Opcode::StoreElem) && i.slot < writers.size())
-            writers[i.slot].push_back(&i);
-        for (const SlotArg& a : i.slot_args)
-            if (a.out && a.slot < writers.size()) writers[a.slot].push_back(&i);
-    });
-    std::vector<bool> value_needed(fn.next_value, false), slot_needed(fn.slots.size(), false);
-    std::vector<ValueId> work;
-    auto need = [&](ValueId v) {
-        if (v < value_needed.size() && !value_needed[v]) {
-            value_needed[v] = true;
-            work.push_back(v);
-        }
-    };
-    auto need_slot = [&](SlotId s) {
-        if (s >= slot_needed.size() || slot_needed[s]) return;
-        slot_needed[s] = true;
-        for (const Inst* w : writers[s])
-            for (ValueId o : w->ops) need(o);
-    };
-    walk(fn, [&](const Inst& i) {
-        bool string_array = i.slot < fn.slots.size() && fn.slots[i.slot].type.kind == Kind::Str;
-        if (i.type.kind == Kind::Str && i.op != Opcode::Const)
-            for (ValueId o : i.ops) need(o);
-        if ((i.op == Opcode::LoadElem || i.op == Opcode::StoreElem) && string_array) need(i.ops[0]);
-    });
-    while (!work.empty()) {
-        ValueId v = work.back();
-        work.pop_back();
-        const Inst* d = def[v];
-        if (!d) continue;
-        for (ValueId o : d->ops) need(o);
-        if (d->op == Opcode::Load || d->op == Opcode::LoadElem) need_slot(d->slot);
-        for (const SlotArg& a : d->slot_args)
-            if (!a.out) need_slot(a.slot);
-    }
-    return slot_needed;
-}
-
 class Uniformity {
 public:
     explicit Uniformity(Function& fn) : fn_(fn) {}
@@ -70,7 +23,6 @@ public:
             slot_varying_[s] = sl.kind == SlotKind::Local ? false : sl.type.varying;
             declared_uniform_[s] = !sl.type.varying;
         }
-        feeds_string_ = slots_feeding_strings(fn_);
         types_ = value_types(fn_);
         for (Type& t : types_) t.varying = false;
         for (bool changed = true; changed;) changed = iterate();
@@ -106,11 +58,11 @@ private:
                 for (const SlotArg& a : i.slot_args)
                     if (!a.out) v = v || slot_varying(a.slot);
                 for (const SlotArg& a : i.slot_args)
-                    if (a.out && (v || divergent)) changed = make_varying(a.slot, divergent) || changed;
+                    if (a.out && (v || divergent)) changed = make_varying(a.slot) || changed;
                 break;
             case Opcode::Store:
             case Opcode::StoreElem:
-                if (v || divergent) changed = make_varying(i.slot, divergent) || changed;
+                if (v || divergent) changed = make_varying(i.slot) || changed;
                 break;
             default: break;
             }
@@ -124,17 +76,13 @@ private:
 
     bool slot_varying(SlotId s) const { return s < slot_varying_.size() && slot_varying_[s]; }
 
-    // `divergent`: the store stands under varying control flow (not merely a varying value).
-    bool make_varying(SlotId s, bool divergent) {
+    bool make_varying(SlotId s) {
         if (s >= slot_varying_.size() || slot_varying_[s]) return false;
         if (fn_.slots[s].kind != SlotKind::Local) return false; // the verifier reports it
         if (fn_.slots[s].type.kind == Kind::Str) return false;  // ditto: strings are uniform
-        // A local the source declared uniform but stores under varying control flow (a loop
-        // counter of a loop with a varying condition, a sum in an illuminance body) becomes
-        // varying: each point then counts its own iterations, so the result does not depend
-        // on which points a backend runs together (IR.md §9). A varying value stored into a
-        // uniform local without divergence is the checker's and the verifier's to report.
-        if (declared_uniform_[s] && (!divergent || feeds_string_[s])) return false;
+        // A local the source declared uniform stays so: stored in a loop or lighting body it
+        // counts iterations; a varying value stored into it is the verifier's to report.
+        if (declared_uniform_[s]) return false;
         slot_varying_[s] = true;
         return true;
     }
@@ -163,7 +111,6 @@ private:
     Function& fn_;
     std::vector<bool> slot_varying_;
     std::vector<bool> declared_uniform_;
-    std::vector<bool> feeds_string_; // declared-uniform locals a string depends on stay uniform
     std::vector<Type> types_;
 };
 
@@ -174,8 +121,8 @@ private:
 // guarantees: a value is varying iff an operand is, it loads a varying slot, or it is a
 //   kCallVarying call, mask op or blend; a local is varying iff it is stored a varying
 //   value (or at a varying index) or stored under varying control flow (divergence.h).
-//   Declared-varying locals may become uniform; declared-uniform locals stay uniform unless
-//   stored under varying control flow (then they count per point, IR.md §9); params and
+//   Declared-varying locals may become uniform; declared-uniform locals stay uniform
+//   (a store in a masked loop or lighting body counts iterations, IR.md §9); params and
 //   globals keep their declared types. Least fixed point.
 bool run_uniformity(Function& fn) {
     if (fn.masked) return false;

@@ -1,6 +1,5 @@
-// A uniform for loop with a varying continue and a varying break: the loop is masked, and
-// its counter, declared uniform, becomes varying (IR.md §9): each point counts its own
-// iterations, whichever points a backend runs together.
+// A uniform for loop with a varying continue and a varying break: the loop is masked,
+// the uniform counter stays uniform and unmasked.
 //! test ir mask
 surface for_break_continue(float n = 8) {
     uniform float i;
@@ -21,7 +20,7 @@ surface for_break_continue(float n = 8) {
 //|         %0 = const u.f32 8
 //|         store $n, %0
 //|     }
-//|     local $i v.f32
+//|     local $i u.f32
 //|     local $sum v.f32
 //|     global readonly $s v.f32
 //|     global readonly $t v.f32
@@ -40,8 +39,8 @@ surface for_break_continue(float n = 8) {
 //|     store $loop1.run, %23
 //|     loop {
 //|         %24 = load v.b $loop1.run
-//|         %3 = load v.f32 $i
-//|         %5 = fcmp.lt v.b %3, %4
+//|         %3 = load u.f32 $i
+//|         %5 = fcmp.lt u.b %3, %4
 //|         %25 = mask.and v.b %24, %5
 //|         store $loop1.run, %25
 //|         %26 = any u.b %25
@@ -50,7 +49,7 @@ surface for_break_continue(float n = 8) {
 //|         %27 = load v.b $loop1.run
 //|         store $loop1.iter, %27
 //|         %6 = load v.f32 $s
-//|         %7 = load v.f32 $i
+//|         %7 = load u.f32 $i
 //|         %8 = fmul v.f32 %6, %7
 //|         %10 = fcmp.gt v.b %8, %9
 //|         %28 = mask.and v.b %27, %10
@@ -81,9 +80,9 @@ surface for_break_continue(float n = 8) {
 //|         store $sum, %16, mask %41
 //|     } step {
 //|         %42 = load v.b $loop1.run
-//|         %17 = load v.f32 $i
-//|         %19 = fadd v.f32 %17, %18
-//|         store $i, %19, mask %42
+//|         %17 = load u.f32 $i
+//|         %19 = fadd u.f32 %17, %18
+//|         store $i, %19
 //|     }
 //|     %20 = load v.f32 $sum
 //|     %21 = splat v.v3 %20
