@@ -10,6 +10,9 @@ set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
 
 # -L: the cross toolchain's sysroot holds the AArch64 dynamic loader and libstdc++.
 set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64;-L;/usr/aarch64-linux-gnu)
+# gtest_discover_tests lists each test program's tests when ctest starts, not as a build step:
+# on a busy machine a program under qemu can miss the discovery timeout and fail the build.
+set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 
 # Build tools (ccache, ninja) are host programs; libraries and headers are the target's.
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
