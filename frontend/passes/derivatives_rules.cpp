@@ -16,7 +16,11 @@ ValueId bilinear(Context& cx, Opcode op, ValueId a, ValueId b, Dir d) {
         if (x == kNoValue || y == kNoValue) return kNoValue;
         return bd.op(op, {x, y});
     };
-    return cx.add(apply(da, b), apply(a, db));
+    // Two statements, not two arguments: C++ leaves the order of arguments unspecified, and
+    // the emitted IR must not depend on the compiler (the AArch64 build saw the other order).
+    ValueId left = apply(da, b);
+    ValueId right = apply(a, db);
+    return cx.add(left, right);
 }
 
 } // namespace

@@ -19,9 +19,9 @@ surface du_through_local() {
 //|     %0 = load v.f32 $u
 //|     %1 = load v.f32 $u
 //|     %2 = fmul v.f32 %0, %1
-//|     %7 = fmul v.f32 %0, %6
-//|     %8 = fmul v.f32 %6, %1
-//|     %9 = fadd v.f32 %8, %7
+//|     %7 = fmul v.f32 %6, %1
+//|     %8 = fmul v.f32 %0, %6
+//|     %9 = fadd v.f32 %7, %8
 //|     store $x, %2
 //|     store $x.du, %9
 //|     store $x.dv, %10
