@@ -145,16 +145,17 @@ private:
     // pow(x, n) = x^|n| by repeated squaring (then 1 / that for n < 0, where SL's x/0 = 0
     // matches pow(0, n < 0) = 0); n = 0 gives 1 as pow does.
     void rewrite_pows() {
-        std::vector<const Inst*> defs(fn_.next_value, nullptr);
+        // The float constants by value id (copied: the rewrite moves instructions around).
+        std::vector<std::optional<float>> constants(fn_.next_value);
         walk(fn_, [&](const Inst& i) {
-            if (i.has_result() && i.result < defs.size()) defs[i.result] = &i;
+            if (i.op == Opcode::Const && i.fimm.size() == 1 && i.result < constants.size())
+                constants[i.result] = i.fimm[0];
         });
         auto exponent = [&](const Inst& call) -> std::optional<int> {
             if (call.op != Opcode::Call || call.name != "pow.f.ff" || call.ops.size() != 2)
                 return std::nullopt;
-            const Inst* d = call.ops[1] < defs.size() ? defs[call.ops[1]] : nullptr;
-            if (!d || d->op != Opcode::Const || d->fimm.size() != 1) return std::nullopt;
-            float n = d->fimm[0];
+            if (call.ops[1] >= constants.size() || !constants[call.ops[1]]) return std::nullopt;
+            float n = *constants[call.ops[1]];
             if (n != std::floor(n) || std::fabs(n) > float(kMaxPowMultiplies)) return std::nullopt;
             return int(n);
         };
