@@ -70,15 +70,11 @@ bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
         // the command itself, when given as `sljit --bench`
     } else if (arg == "--grid") {
         std::string g = value();
-        size_t x = g.find('x');
-        size_t w = 0, h = 0;
-        if (!a.bad && (x == std::string::npos || !parse_size(g.substr(0, x), 1, 16384, w) ||
-                       !parse_size(g.substr(x + 1), 1, 16384, h))) {
+        if (!a.bad && !parse_grid(g, a.grid)) {
             std::fprintf(stderr, "sljit --bench: --grid wants WxH (1..16384 each), not '%s'\n",
                          g.c_str());
             a.bad = true;
         }
-        a.grid = {w, h};
     } else if (arg == "--backend") {
         a.backends.push_back(value());
     } else if (arg == "--shader") {

@@ -1,7 +1,21 @@
 // Builds the shading grid of `sljit run`.
 #include "tools/grid.h"
 
+#include <cstdlib>
+
 namespace sljit::cli {
+
+bool parse_grid(const std::string& text, GridSize& out) {
+    size_t x = text.find('x');
+    if (x == std::string::npos) return false;
+    char* end = nullptr;
+    unsigned long w = std::strtoul(text.c_str(), &end, 10);
+    if (end != text.c_str() + x) return false;
+    unsigned long h = std::strtoul(text.c_str() + x + 1, &end, 10);
+    if (*end || w == 0 || h == 0 || w > 16384 || h > 16384) return false;
+    out = {w, h};
+    return true;
+}
 
 template <typename T> BasicBatch<T> make_grid(GridSize size) {
     size_t n = size.width * size.height;

@@ -24,6 +24,9 @@ struct GridSize {
 //   E = (0, 0, 0), I = P − E, Cs = Os = (1, 1, 1), time = dtime = 0, ncomps = 3, alpha = 1.
 template <typename T> BasicBatch<T> make_grid(GridSize size);
 
+// Reads "WxH" (each 1..16384) as `--grid` takes it; false when the text is not that.
+bool parse_grid(const std::string& text, GridSize& out);
+
 // The grid's named spaces: "object", "shader" and "world" are all camera space (identity
 // matrices), so shaders such as the standard lights (point "shader" (0, 0, 0)) run without a
 // warning; "current" and "camera" are the identity anyway.
