@@ -4,6 +4,7 @@
 #   cmake -DHOST_SLJIT=… -DTARGET_SLJIT=… -DEMULATOR=… -DARGS=run;FILE.sl;… -P same_as_host.cmake
 # Prints "same_as_host: skipped" (the test's SKIP_REGULAR_EXPRESSION) when the host itself
 # refuses the command and AArch64 refuses it alike: agreement, but nothing was computed.
+cmake_policy(SET CMP0007 NEW) # list() keeps empty elements (blank CSV lines count)
 foreach(var HOST_SLJIT TARGET_SLJIT EMULATOR ARGS)
     if(NOT DEFINED ${var})
         message(FATAL_ERROR "same_as_host.cmake: -D${var}=… is missing")
@@ -14,6 +15,14 @@ execute_process(COMMAND ${HOST_SLJIT} ${ARGS}
     OUTPUT_VARIABLE host_out ERROR_VARIABLE host_err RESULT_VARIABLE host_status)
 execute_process(COMMAND ${EMULATOR} ${TARGET_SLJIT} ${ARGS}
     OUTPUT_VARIABLE target_out ERROR_VARIABLE target_err RESULT_VARIABLE target_status)
+
+# The AArch64 build is the core only (no OpenImageIO), so a texture lookup warns there that it
+# has no texture service, while the host warns that the file is missing: both use the fill
+# value, so those warning lines are left out of the comparison; every other line counts.
+foreach(side host target)
+    string(REGEX REPLACE "sljit run: warning: [^\n]*texture[^\n]*\n" ""
+        ${side}_err "${${side}_err}")
+endforeach()
 
 if(host_status STREQUAL target_status AND host_out STREQUAL target_out
    AND host_err STREQUAL target_err)

@@ -28,9 +28,27 @@ foreach(shader IN LISTS SLJIT_SAME_AS_HOST_SHADERS)
     if(IS_DIRECTORY ${dir}/include)
         list(APPEND args -I ${dir}/include)
     endif()
+    # What each kind of shader computes: a surface runs lit, so illuminance, specular and
+    # the lights' own code are compared too; Oi only where the shader mentions it.
     file(STRINGS ${shader} surface_line REGEX "^[ \t]*surface[ \t]")
+    file(STRINGS ${shader} light_line REGEX "^[ \t]*light[ \t]")
+    file(STRINGS ${shader} displacement_line REGEX "^[ \t]*displacement[ \t]")
+    file(STRINGS ${shader} oi_line REGEX "Oi")
     if(surface_line)
-        list(APPEND args --vars Ci,Oi ${SLJIT_SAME_AS_HOST_LIGHTS})
+        if(oi_line)
+            list(APPEND args --vars Ci,Oi)
+        endif()
+        list(APPEND args ${SLJIT_SAME_AS_HOST_LIGHTS})
+    elseif(light_line)
+        # L is a variable of the light only where illuminate sets it.
+        file(STRINGS ${shader} illuminate_line REGEX "illuminate")
+        if(illuminate_line)
+            list(APPEND args --vars Cl,L)
+        else()
+            list(APPEND args --vars Cl)
+        endif()
+    elseif(displacement_line)
+        list(APPEND args --vars P,N)
     endif()
     # Quoted, each list stays one -D argument.
     add_test(NAME same_as_host/${name}
