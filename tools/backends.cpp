@@ -148,13 +148,15 @@ std::unique_ptr<CompiledShader> compile_group_for_backend(const std::string& nam
         if (!errors.empty()) return nullptr;
         return std::make_unique<InterpGroupShader>(group, name == "interp64");
     }
-    bool lone_surface = group.surface && group.lights.empty() && !group.displacement && !group.atmosphere;
-    if (!lone_surface || !group.surface->params.empty()) {
-        errors.push_back("the " + name + " backend runs a lone surface shader only, not yet a group "
-                         "with lights, displacement or atmosphere (use interp)");
-        return nullptr;
-    }
-    return compile_for_backend(name, group.surface->function, errors);
+#if SLJIT_HAVE_X86_JIT
+    x86::Target t = x86::Target::Avx2;
+    x86_target(name, t);
+    auto shader = x86::Shader::compile_group(group, t, errors);
+    if (!shader) return nullptr;
+    return std::make_unique<X86Shader>(std::move(shader));
+#else
+    return nullptr;
+#endif
 }
 
 } // namespace sljit::cli

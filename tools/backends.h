@@ -35,7 +35,8 @@ bool backend_available(const std::string& name, std::string& why);
 std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, const ir::Function& fn,
                                                     std::vector<std::string>& errors);
 // The same for a shader group (a surface with lights, displacement, atmosphere). The x86
-// backends run a lone surface only, for now: anything more is an error that says so.
+// backends run a surface with its lights, not yet displacement or atmosphere members (an
+// error says so).
 std::unique_ptr<CompiledShader> compile_group_for_backend(const std::string& name, const Group& group,
                                                           std::vector<std::string>& errors);
 

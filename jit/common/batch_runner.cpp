@@ -3,6 +3,7 @@
 // interpreter (which writes back at the end) leaves the batch untouched on an error.
 #include "jit/common/batch_runner.h"
 
+#include "jit/common/light_runtime.h"
 #include "jit/common/run_state.h"
 #include "jit/interp/light_geometry.h"
 #include "jit/interp/shader_io.h"
@@ -144,14 +145,72 @@ bool write_directly(const ir::Function& fn, const Batch& batch, const std::vecto
     return true;
 }
 
+size_t random_site_count(const ir::Function& fn) {
+    size_t n = 0;
+    ir::walk(fn, [&](const ir::Inst& i) { n += ir::is_call(i.op) && i.name.rfind("random.", 0) == 0; });
+    return n;
+}
+
+// The state of a light's code: its program and overrides; counters per point of the batch.
+std::unique_ptr<RunState> light_state(const LightProgram& lp, size_t n, const interp::RunOptions& options) {
+    auto st = std::make_unique<RunState>();
+    st->program = &lp.program;
+    st->owned_options = options;
+    st->owned_options.params = lp.params;
+    st->user_options = &st->owned_options;
+    st->call_options = options;
+    st->call_options.params.clear();
+    st->batch_count = n;
+    st->random_counts.assign(lp.random_sites, std::vector<uint32_t>(n, 0));
+    st->prints_total.assign(lp.program.sites.size(), 0);
+    st->slot_values.resize(lp.program.fn.slots.size());
+    return st;
+}
+
+// What the group's part of the frame needs at the start of a block: no light run cached,
+// the staged globals and presence masks from the batch, each light's loop limit.
+void prepare_lights(const ShaderProgram& p, const Batch& batch, uint32_t start, uint32_t count, uint8_t* frame) {
+    const int w = p.layout.width;
+    for (const LightProgram& lp : p.lights) std::memset(frame + lp.cache_lanes, 0, size_t(w) * 4);
+    for (const StagedGlobal& g : p.staged) {
+        const auto* var = batch.find(g.name);
+        const bool present = var && (g.comps == 0 || var->components == g.comps);
+        std::memset(frame + g.present, present ? 0xff : 0, size_t(w) * 4);
+        if (!g.comps) continue;
+        std::memset(frame + g.offset, 0, size_t(g.comps) * size_t(w) * 4);
+        if (present)
+            for (int c = 0; c < g.comps; ++c)
+                std::memcpy(frame + g.offset + c * w * 4, &var->data[size_t(c) * batch.count() + start], size_t(count) * 4);
+    }
+}
+
 struct FreeFrame {
     void operator()(uint8_t* p) const { std::free(p); }
 };
 
 } // namespace
 
+bool initializers_run_once(const ir::Function& fn) {
+    bool once = true;
+    for (const ir::Slot& s : fn.slots) {
+        if (s.kind != ir::SlotKind::Param) continue;
+        if (s.type.varying) once = false;
+        ir::walk(s.init, [&](const ir::Inst& i) {
+            if (i.op == ir::Opcode::CallSe || (ir::is_call(i.op) && (i.imm & ir::kCallVarying))) once = false;
+        });
+    }
+    auto is_param = [&](ir::SlotId id) { return id < fn.slots.size() && fn.slots[id].kind == ir::SlotKind::Param; };
+    ir::walk(fn.body, [&](const ir::Inst& i) {
+        if ((i.op == ir::Opcode::Store || i.op == ir::Opcode::StoreElem) && is_param(i.slot)) once = false;
+        for (const ir::SlotArg& a : i.slot_args)
+            if (a.out && is_param(a.slot)) once = false;
+    });
+    return once;
+}
+
+
 std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, BlockFn body, Batch& batch,
-                                     const interp::RunOptions& options) {
+                                     const interp::RunOptions& options, const std::vector<BlockFn>& light_inits) {
     std::vector<std::string> errors = check_inputs(p.fn, batch, options);
     if (!errors.empty()) return errors;
     const size_t n = batch.count();
@@ -183,15 +242,15 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     st.call_options = options;
     st.call_options.params.clear();
     st.batch_count = n;
-    size_t random_sites = 0;
-    ir::walk(p.fn, [&](const ir::Inst& i) { random_sites += ir::is_call(i.op) && i.name.rfind("random.", 0) == 0; });
-    st.random_counts.assign(random_sites, std::vector<uint32_t>(n, 0));
+    st.random_counts.assign(random_site_count(p.fn), std::vector<uint32_t>(n, 0));
     st.prints_total.assign(p.sites.size(), 0);
     st.slot_values.resize(p.fn.slots.size());
+    for (const LightProgram& lp : p.lights) st.lights.push_back(light_state(lp, n, options));
 
-    std::unique_ptr<uint8_t, FreeFrame> frame(static_cast<uint8_t*>(std::aligned_alloc(64, p.layout.total)));
+    const uint32_t frame_bytes = std::max(p.frame_bytes, p.layout.total);
+    std::unique_ptr<uint8_t, FreeFrame> frame(static_cast<uint8_t*>(std::aligned_alloc(64, frame_bytes)));
     if (!frame) return {"@" + p.fn.name + ": cannot allocate the block frame"};
-    std::memset(frame.get(), 0, p.layout.total);
+    std::memset(frame.get(), 0, frame_bytes);
     const std::vector<GlobalInput> inputs = global_inputs(p, batch);
     for (size_t start = 0; start < n; start += size_t(w)) {
         const uint32_t count = uint32_t(std::min(n - start, size_t(w)));
@@ -207,6 +266,23 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         st.block_count = count;
         st.call_options.first_point_index = options.first_point_index + uint32_t(start);
         st.prints_block.assign(p.sites.size(), 0);
+        if (!p.lights.empty()) prepare_lights(p, batch, uint32_t(start), count, frame.get());
+        for (size_t l = 0; l < p.lights.size(); ++l) {
+            const LightProgram& lp = p.lights[l];
+            RunState& ls = *st.lights[l];
+            uint8_t* light_frame = frame.get() + lp.base;
+            std::memcpy(light_frame + lp.program.layout.loop_limit, &limit, sizeof limit);
+            ls.block_start = st.block_start;
+            ls.block_count = count;
+            ls.call_options.first_point_index = st.call_options.first_point_index;
+            ls.prints_block.assign(lp.program.sites.size(), 0);
+            if (start == 0 && l < light_inits.size() && light_inits[l]) {
+                // Uniform initializers without side effects: once, on the first block's lanes.
+                std::memcpy(light_frame + lp.program.layout.entry_mask, frame.get() + p.layout.entry_mask, size_t(w) * 4);
+                light_inits[l](light_frame, &ls);
+                take_light_messages(st, ls);
+            }
+        }
         if (run_init) init(frame.get(), &st);
         body(frame.get(), &st);
         if (st.loop_limit_hit) st.errors.push_back("@" + p.fn.name + ": loop ran more than max_loop_iterations times");

@@ -16,8 +16,13 @@ namespace sljit::jit {
 // A generated function: void f(uint8_t* frame, RunState* state).
 using BlockFn = void (*)(uint8_t* frame, void* state);
 
-// Runs `init` (the parameter initializers) and `body` on every block of the batch.
+// Whether the parameter initializers can run once per batch (ShaderProgram::init_once).
+bool initializers_run_once(const ir::Function& fn);
+
+// Runs `init` (the parameter initializers) and `body` on every block of the batch. A surface
+// with lights also gives each light's initializers when they run once per batch (else null:
+// they are inlined with the light's code).
 std::vector<std::string> run_program(const ShaderProgram& program, BlockFn init, BlockFn body, Batch& batch,
-                                     const interp::RunOptions& options);
+                                     const interp::RunOptions& options, const std::vector<BlockFn>& light_inits = {});
 
 } // namespace sljit::jit

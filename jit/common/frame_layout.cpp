@@ -1,5 +1,5 @@
 // Frame layout: params first (so a block can keep them while the rest is cleared), then the
-// other slots, the entry mask, the light inputs, the loop limit and the call scratch, each
+// other slots, the entry mask, the light inputs and results, the loop limit and the call scratch, each
 // 64-byte aligned.
 #include "jit/common/frame_layout.h"
 
@@ -47,6 +47,10 @@ bool layout_frame(const ir::Function& fn, int width, FrameLayout& out, std::stri
     out.surface_point = int32_t(at);
     at = align64(at + 3 * uint64_t(width) * 4);
     out.reflection = int32_t(at);
+    at = align64(at + 3 * uint64_t(width) * 4);
+    out.lit = int32_t(at);
+    at = align64(at + uint64_t(width) * 4);
+    out.light_dir = int32_t(at);
     at = align64(at + 3 * uint64_t(width) * 4);
     out.loop_limit = int32_t(at);
     at += 64;

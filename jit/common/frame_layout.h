@@ -29,6 +29,8 @@ struct FrameLayout {
     int32_t entry_mask = 0;   // mask.entry: the block's live lanes
     int32_t surface_point = 0; // Ps (or P) for illuminate, 3 × W floats
     int32_t reflection = 0;    // the surface's R for solar, 3 × W floats
+    int32_t lit = 0;           // a light's lanes some illuminate/solar lit (a mask)
+    int32_t light_dir = 0;     // a light's L where it lit them, 3 × W floats
     int32_t loop_limit = 0;    // uint64_t: RunOptions::max_loop_iterations
     int32_t scratch = 0;       // call arguments and results
     uint32_t scratch_bytes = 0;

@@ -1,6 +1,7 @@
 // Control flow after the mask pass: every condition is uniform, so ifs and loops are
 // branches; break/continue/fnret/return that remain are uniform jumps. Lighting regions run
-// as jit/interp/executor.cpp runs them: illuminance sees no lights, illuminate/solar once.
+// as jit/interp/executor_lighting.cpp runs them: illuminate/solar once, illuminance once per
+// light of the group (lower_lights.cpp).
 #include "jit/common/lowering.h"
 
 #include "jit/common/call_fallback.h"
@@ -51,10 +52,10 @@ void Lowering::lower_loop(const ir::Inst& inst) {
 // illuminate(from[, axis, angle]): L = Ps - from, lit where L is in the cone; solar(axis,
 // angle): L = solar_direction(R, axis, angle); solar(): L = -R; both light every lane. L is
 // stored on the region's lanes, and the body runs once with mask.light = the lit lanes of
-// the region (executor_lighting.cpp). A surface's illuminance sees no lights yet: the
-// generated code runs without a group, where the interpreter's loop runs zero times.
+// the region (executor_lighting.cpp). The lanes lit so far and their L are kept for the
+// group (FrameLayout::lit, light_dir).
 void Lowering::lower_lighting(const ir::Inst& inst) {
-    if (inst.op == Opcode::Illuminance) return;
+    if (inst.op == Opcode::Illuminance) return lower_illuminance(inst);
     Label skip = ops_.new_label();
     const bool has_region = inst.mask != ir::kNoValue;
     Mask region = has_region ? mask(inst.mask) : entry_mask();
@@ -102,6 +103,8 @@ void Lowering::lower_lighting(const ir::Inst& inst) {
                                           ir::Kind::B, region);
         lit = ops_.mask_binary(MaskOp::And, ops_.load_mask(at), has_region ? mask(inst.mask) : entry_mask());
     }
+    for (int c = 0; c < 3; ++c) ops_.store_masked(layout_.light_dir + c * lane, light[size_t(c)], lit);
+    ops_.store_mask(layout_.lit, ops_.mask_binary(MaskOp::Or, ops_.load_mask(layout_.lit), lit));
     Mask saved = light_mask_;
     light_mask_ = lit;
     lower_region(inst.regions[0]);

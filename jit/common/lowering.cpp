@@ -71,7 +71,9 @@ void Lowering::lower_inst(const ir::Inst& inst) {
     case Opcode::Store: lower_store(inst); return;
     case Opcode::StoreElem: lower_store_elem(inst); return;
     case Opcode::Call:
-    case Opcode::CallSe: lower_call(inst); return;
+    case Opcode::CallSe:
+        if (!lower_group_call(inst)) lower_call(inst);
+        return;
     case Opcode::MaskEntry: def(inst).mask = entry_mask(); return;
     case Opcode::MaskLight:
         def(inst).mask = light_mask_.valid() ? light_mask_ : ops_.mask_const(false);

@@ -74,6 +74,18 @@ private:
     void lower_loop(const ir::Inst& inst);
     void lower_lighting(const ir::Inst& inst);
 
+    // lower_lights.cpp: a group's lights (ShaderProgram::lights) in illuminance, ambient()
+    // and lightsource()
+    void lower_illuminance(const ir::Inst& inst);
+    bool lower_group_call(const ir::Inst& inst); // true when it lowered the call
+    void lower_lightsource(const ir::Inst& inst);
+    void lower_ambient(const ir::Inst& inst);
+    // Light l's code on `region` at `position` (and R, empty when no light uses it).
+    void run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection, Mask region);
+    std::vector<Vec> reflection_for_lights();
+    // Whether light l matches the selector (uniform); `known`: its category when fixed.
+    Mask check_category(Ptr selector, uint32_t light, const std::string* known);
+
     // lower_calls.cpp: built-in calls
     void lower_call(const ir::Inst& inst);
     // Spills the operands to scratch, calls `site` through call_fallback, reloads the result.
@@ -107,6 +119,7 @@ private:
     std::vector<LoopLabels> loops_;
     std::vector<Label> fnblock_ends_;
     Mask light_mask_;            // mask.light of the lighting body being lowered
+    int current_light_ = -1;     // the light whose illuminance body is being lowered
     ir::ValueId cond_ = ir::kNoValue; // operand of the last `cond`
     Label loop_limit_;           // reached when a loop runs too long
     bool uses_loop_limit_ = false;

@@ -4,13 +4,18 @@
 
 #include "frontend/ir/ir.h"
 #include "jit/common/frame_layout.h"
+#include "jit/common/vector_ops.h"
+#include "jit/group.h"
 #include "jit/interp/builtins.h"
 
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace sljit::jit {
+
+struct LightProgram;
 
 // One argument position of a call handed to C++.
 struct CallArgument {
@@ -38,6 +43,51 @@ struct CallSite {
     bool uniform_print = false;
 };
 
+// A helper call made by a light's code inlined in the surface's: run `fn` with the light's
+// frame and run state (batch_runner's light states).
+struct LightCall {
+    HelperFn fn = nullptr;
+    uint32_t site = 0;
+    uint32_t light = 0;
+};
+
+// A global of the calling shader that it has no slot for, copied from the batch each block
+// (0 when the batch lacks it); `present` is a mask, all set when the batch has it.
+struct StagedGlobal {
+    std::string name;
+    int comps = 3;
+    int32_t offset = 0, present = 0;
+};
+
+// Where one numeric global of a light comes from before it runs (group_runner.cpp's
+// light_globals_ in jit/interp): the illuminated position (P, Ps), the caller's slot (as the
+// caller holds it now; zero when the batch lacks the variable and the caller wrote it), a
+// staged batch variable, or nothing (zero: L, Cl, Ol, and what the caller cannot give).
+struct LightGlobal {
+    enum class Source { Position, CallerSlot, Staged, Zero };
+    ir::SlotId slot = ir::kNoSlot; // the light's
+    Source source = Source::Zero;
+    int32_t from = 0;     // the caller's slot offset or the staged copy
+    int32_t present = -1; // a mask to select with (caller slot that the caller writes), or -1
+};
+
+// A global of the caller as the lights see it: its slot, or a staged copy of the batch's
+// variable with a presence mask; offset -1 when neither exists.
+struct CallerGlobal {
+    int32_t offset = -1;
+    int32_t present = -1; // -1: always there
+};
+
+// illuminance(category, …) decided at run time: the selector's string pointer at
+// `selector` against light `light`'s category (`known`, else what its last run left in
+// __category); a uniform mask at `result`.
+struct CategoryCheck {
+    int32_t selector = 0;
+    uint32_t light = 0;
+    const std::string* known = nullptr;
+    int32_t result = 0;
+};
+
 struct ShaderProgram {
     ir::Function fn; // a copy: call contexts read the shader's name, kind and slot names
     FrameLayout layout;
@@ -46,6 +96,34 @@ struct ShaderProgram {
     // Parameter initializers can run once per batch: every parameter is uniform, no
     // initializer has a side effect or a per-lane call, and the body stores no parameter.
     bool init_once = false;
+
+    // A surface compiled with its group's lights (light_program.h): the lights, whose frames
+    // are nested in this shader's frame; the helper calls their inlined code makes; the
+    // caller's globals staged from the batch; the frame's size with all of these.
+    std::vector<LightProgram> lights;
+    std::vector<LightCall> light_calls;
+    std::vector<StagedGlobal> staged;
+    std::vector<CategoryCheck> category_checks;
+    CallerGlobal caller_I, caller_N, caller_Ng, caller_P; // R's inputs, ambient()'s position
+    int32_t reflection_out = 0; // where group_reflection leaves R (3 × W floats)
+    uint32_t frame_bytes = 0;   // layout.total plus the lights' frames
+};
+
+// One light of a group as the surface's code runs it: the light compiled alone (its layout's
+// offsets are relative to `base`), its instance parameters, and where the surface's frame
+// keeps its last run (the per-position cache of jit/interp/light_set.cpp).
+struct LightProgram {
+    ShaderProgram program;
+    ParamMap params;
+    int32_t base = 0;            // its frame within the surface's
+    bool ambient = false;        // no illuminate or solar: ambient() sums it
+    std::optional<std::string> category; // nullopt: computed, known after a run
+    ir::SlotId category_slot = ir::kNoSlot; // its string parameter __category
+    bool uses_solar = false;
+    size_t random_sites = 0;
+    // The last run: the lanes it ran on, its position and R (cache key).
+    int32_t cache_lanes = 0, cache_position = 0, cache_reflection = 0;
+    std::vector<LightGlobal> globals; // how each of its globals is set before a run
 };
 
 } // namespace sljit::jit

@@ -6,6 +6,7 @@
 #include "jit/interp/interpreter.h"
 
 #include <deque>
+#include <memory>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -28,6 +29,11 @@ struct RunState {
     std::vector<std::string> warnings;       // each distinct warning once, in first order
     std::unordered_set<std::string> warned;  // what `warnings` holds
     bool loop_limit_hit = false;
+
+    // A surface with lights: each light's own state (light_runtime.h); a light's state
+    // owns the options its parameter overrides come from.
+    std::vector<std::unique_ptr<RunState>> lights;
+    interp::RunOptions owned_options;
 };
 
 } // namespace sljit::jit

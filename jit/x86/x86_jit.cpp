@@ -3,6 +3,7 @@
 #include "jit/x86/x86_jit.h"
 
 #include "jit/common/batch_runner.h"
+#include "jit/common/group_layout.h"
 #include "jit/common/lowering.h"
 #include "jit/common/program.h"
 #include "jit/x86/x86_ops.h"
@@ -34,31 +35,13 @@ public:
     std::vector<std::string> messages;
 };
 
-// Initializers may run once per batch (ShaderProgram::init_once).
-bool initializers_run_once(const ir::Function& fn) {
-    bool once = true;
-    for (const ir::Slot& s : fn.slots) {
-        if (s.kind != ir::SlotKind::Param) continue;
-        if (s.type.varying) once = false;
-        ir::walk(s.init, [&](const ir::Inst& i) {
-            if (i.op == ir::Opcode::CallSe || (ir::is_call(i.op) && (i.imm & ir::kCallVarying))) once = false;
-        });
-    }
-    auto is_param = [&](ir::SlotId id) { return id < fn.slots.size() && fn.slots[id].kind == ir::SlotKind::Param; };
-    ir::walk(fn.body, [&](const ir::Inst& i) {
-        if ((i.op == ir::Opcode::Store || i.op == ir::Opcode::StoreElem) && is_param(i.slot)) once = false;
-        for (const ir::SlotArg& a : i.slot_args)
-            if (a.out && is_param(a.slot)) once = false;
-    });
-    return once;
-}
-
 } // namespace
 
 struct Shader::Code {
     void* base = nullptr;
     jit::BlockFn init = nullptr;
     jit::BlockFn body = nullptr;
+    std::vector<jit::BlockFn> light_inits; // null: inlined with the light's code
     ~Code() {
         if (base) runtime().release(base);
     }
@@ -74,12 +57,37 @@ const char* target_name(Target t) { return t == Target::Avx2 ? "avx2" : "avx512"
 
 Shader::~Shader() = default;
 
-std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::vector<std::string>& errors,
-                                        const JitOptions& options) {
-    const size_t first_error = errors.size();
+namespace {
+
+void check_function(const ir::Function& fn, std::vector<std::string>& errors) {
     if (!fn.masked) errors.push_back("@" + fn.name + " has not been through the mask pass");
     for (const std::string& m : interp::missing_builtins(fn))
         errors.push_back("@" + fn.name + ": no interpreter implementation of built-in @" + m);
+}
+
+} // namespace
+
+std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::vector<std::string>& errors,
+                                        const JitOptions& options) {
+    return build(fn, nullptr, t, errors, options);
+}
+
+std::unique_ptr<Shader> Shader::compile_group(const Group& group, Target t, std::vector<std::string>& errors,
+                                              const JitOptions& options) {
+    const size_t first_error = errors.size();
+    for (const std::string& e : check_group(group)) errors.push_back(e);
+    if (!group.surface) errors.push_back("the x86 JIT runs a group with a surface shader only");
+    if (group.displacement || group.atmosphere)
+        errors.push_back("the x86 JIT runs a surface with its lights, not yet displacement or atmosphere shaders");
+    for (const GroupShader& light : group.lights) check_function(light.function, errors);
+    if (errors.size() > first_error) return nullptr;
+    return build(group.surface->function, &group, t, errors, options);
+}
+
+std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const Group* group, Target t,
+                                      std::vector<std::string>& errors, const JitOptions& options) {
+    const size_t first_error = errors.size();
+    check_function(fn, errors);
     if (!cpu_has(t)) errors.push_back(std::string("this CPU cannot run ") + target_name(t) + " code");
     if (errors.size() > first_error) return nullptr;
 
@@ -88,11 +96,20 @@ std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::v
     shader->program_ = std::make_unique<jit::ShaderProgram>();
     jit::ShaderProgram& program = *shader->program_;
     program.fn = fn;
-    program.init_once = initializers_run_once(fn);
+    program.init_once = jit::initializers_run_once(fn);
     std::string error;
     if (!jit::layout_frame(program.fn, t == Target::Avx512 ? 16 : 8, program.layout, error)) {
         errors.push_back(error);
         return nullptr;
+    }
+    program.frame_bytes = program.layout.total;
+    if (group) {
+        shader->group_ = true;
+        shader->group_params_ = group->surface->params;
+        if (!jit::layout_group(program, group->lights, error)) {
+            errors.push_back(error);
+            return nullptr;
+        }
     }
 
     asmjit::CodeHolder code;
@@ -101,14 +118,22 @@ std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::v
     code.setErrorHandler(&collector);
     asmjit::x86::Compiler cc(&code);
     X86Ops ops(cc, t == Target::Avx512);
-    jit::Lowering lowering(program, ops, t == Target::Avx512 ? rt::Target::Avx512 : rt::Target::Avx2,
-                           options.approximate_math);
+    const rt::Target kernels = t == Target::Avx512 ? rt::Target::Avx512 : rt::Target::Avx2;
+    jit::Lowering lowering(program, ops, kernels, options.approximate_math);
     lowering.lower_init();
     lowering.lower_body();
-    if (!lowering.errors().empty()) {
-        errors.insert(errors.end(), lowering.errors().begin(), lowering.errors().end());
-        return nullptr;
+    errors.insert(errors.end(), lowering.errors().begin(), lowering.errors().end());
+    // The lights whose initializers run once per batch: a function each, after the body.
+    std::vector<int> light_init_index;
+    for (jit::LightProgram& lp : program.lights) {
+        light_init_index.push_back(-1);
+        if (!lp.program.init_once) continue;
+        jit::Lowering light(lp.program, ops, kernels, options.approximate_math);
+        light.lower_init();
+        errors.insert(errors.end(), light.errors().begin(), light.errors().end());
+        light_init_index.back() = int(ops.function_labels().size()) - 1;
     }
+    if (errors.size() > first_error) return nullptr;
     cc.finalize();
     for (const std::string& m : collector.messages) errors.push_back("@" + fn.name + ": asmjit: " + m);
     if (!collector.messages.empty()) return nullptr;
@@ -123,6 +148,8 @@ std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::v
     };
     c->init = at(ops.function_labels()[0]);
     c->body = at(ops.function_labels()[1]);
+    for (int index : light_init_index)
+        c->light_inits.push_back(index < 0 ? nullptr : at(ops.function_labels()[size_t(index)]));
     shader->code_size_ = code.codeSize();
     shader->spill_count_ = ops.stack_bytes() / (ops.width() * 4);
     shader->code_ = std::move(c);
@@ -130,7 +157,12 @@ std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::v
 }
 
 std::vector<std::string> Shader::run(Batch& batch, const interp::RunOptions& options) const {
-    return jit::run_program(*program_, code_->init, code_->body, batch, options);
+    if (!group_) return jit::run_program(*program_, code_->init, code_->body, batch, options);
+    if (!options.params.empty())
+        return {"a group takes each shader's overrides from the group, not RunOptions::params"};
+    interp::RunOptions with_params = options;
+    with_params.params = group_params_;
+    return jit::run_program(*program_, code_->init, code_->body, batch, with_params, code_->light_inits);
 }
 
 std::vector<std::string> run(const ir::Function& fn, Target t, Batch& batch, const interp::RunOptions& options) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "frontend/ir/ir.h"
+#include "jit/group.h"
 #include "jit/interp/interpreter.h"
 #include "sljit/batch.h"
 
@@ -40,6 +41,11 @@ public:
     // built-in without implementation, a frame too large, the CPU lacks the target).
     static std::unique_ptr<Shader> compile(const ir::Function& fn, Target t, std::vector<std::string>& errors,
                                            const JitOptions& options = {});
+    // A group's surface with its lights (jit/group.h): each illuminance runs the lights'
+    // code, compiled into the surface's, as interp::run_group does. Displacement and
+    // atmosphere members are not supported yet (an error says so).
+    static std::unique_ptr<Shader> compile_group(const Group& group, Target t, std::vector<std::string>& errors,
+                                                 const JitOptions& options = {});
     ~Shader();
     Shader(const Shader&) = delete;
     Shader& operator=(const Shader&) = delete;
@@ -47,7 +53,8 @@ public:
     // interp::run's contract: globals from the batch (missing P an error, Cs/Os default 1,
     // others 0), parameter overrides after each initializer, stored globals and numeric
     // output parameters written back, random() keyed as the interpreter keys it, the loop
-    // limit. Returns the errors; empty means success.
+    // limit. Returns the errors; empty means success. A group takes each shader's overrides
+    // from the group (RunOptions::params must be empty, as for interp::run_group).
     std::vector<std::string> run(Batch& batch, const interp::RunOptions& options) const;
 
     Target target() const { return target_; }
@@ -57,6 +64,11 @@ public:
 private:
     Shader() = default;
     struct Code;
+    // Compiles fn (with the group's lights when group is not null).
+    static std::unique_ptr<Shader> build(const ir::Function& fn, const Group* group, Target t,
+                                         std::vector<std::string>& errors, const JitOptions& options);
+    bool group_ = false;
+    ParamMap group_params_; // the surface's overrides in a group
     Target target_ = Target::Avx2;
     std::unique_ptr<jit::ShaderProgram> program_;
     std::unique_ptr<Code> code_;

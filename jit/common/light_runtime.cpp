@@ -1,0 +1,104 @@
+// The helpers of light_runtime.h. Nothing may unwind through generated code: failures
+// become run errors.
+#include "jit/common/light_runtime.h"
+
+#include "jit/common/run_state.h"
+#include "jit/interp/light_geometry.h"
+
+#include <cstring>
+
+namespace sljit::jit {
+
+namespace {
+
+float load_f(const uint8_t* p) {
+    float x;
+    std::memcpy(&x, p, 4);
+    return x;
+}
+void store_f(uint8_t* p, float x) { std::memcpy(p, &x, 4); }
+bool mask_set(const uint8_t* p) {
+    uint32_t m;
+    std::memcpy(&m, p, 4);
+    return m != 0;
+}
+void store_uniform_mask(uint8_t* p, int width, bool on) {
+    const uint32_t m = on ? ~0u : 0u;
+    for (int i = 0; i < width; ++i) std::memcpy(p + i * 4, &m, 4);
+}
+
+bool available(const uint8_t* frame, const CallerGlobal& g) {
+    return g.offset >= 0 && (g.present < 0 || mask_set(frame + g.present));
+}
+
+ref::Vec3<float> lane_v3(const uint8_t* frame, int32_t offset, int width, uint32_t i) {
+    const uint8_t* at = frame + offset + i * 4;
+    return {load_f(at), load_f(at + width * 4), load_f(at + 2 * width * 4)};
+}
+
+} // namespace
+
+void take_light_messages(RunState& st, RunState& light) {
+    for (std::string& e : light.errors) st.errors.push_back("light " + std::move(e));
+    light.errors.clear();
+    if (light.loop_limit_hit) {
+        st.errors.push_back("light @" + light.program->fn.name + ": loop ran more than max_loop_iterations times");
+        light.loop_limit_hit = false;
+    }
+    for (std::string& w : light.warnings)
+        if (st.warned.insert(w).second) st.warnings.push_back(std::move(w));
+    light.warnings.clear();
+}
+
+void light_call(uint8_t* frame, void* state, uint32_t call) {
+    RunState& st = *static_cast<RunState*>(state);
+    const LightCall& c = st.program->light_calls[call];
+    RunState& light = *st.lights[c.light];
+    c.fn(frame + st.program->lights[c.light].base, &light, c.site);
+    take_light_messages(st, light);
+}
+
+void group_reflection(uint8_t* frame, void* state, uint32_t) {
+    const RunState& st = *static_cast<RunState*>(state);
+    const ShaderProgram& p = *st.program;
+    const int w = p.layout.width;
+    uint8_t* out = frame + p.reflection_out;
+    std::memset(out, 0, size_t(3 * w * 4));
+    if (!available(frame, p.caller_I) || !available(frame, p.caller_N)) return;
+    const CallerGlobal& ng = available(frame, p.caller_Ng) ? p.caller_Ng : p.caller_N;
+    for (uint32_t i = 0; i < st.block_count; ++i) {
+        const ref::Vec3<float> r = interp::reflection_direction(lane_v3(frame, p.caller_I.offset, w, i),
+                                                                lane_v3(frame, p.caller_N.offset, w, i),
+                                                                lane_v3(frame, ng.offset, w, i));
+        store_f(out + i * 4, r.x);
+        store_f(out + (w + i) * 4, r.y);
+        store_f(out + (2 * w + i) * 4, r.z);
+    }
+}
+
+void category_check(uint8_t* frame, void* state, uint32_t check) {
+    const RunState& st = *static_cast<RunState*>(state);
+    const ShaderProgram& p = *st.program;
+    const CategoryCheck& c = p.category_checks[check];
+    const LightProgram& light = p.lights[c.light];
+    const std::string* selector;
+    std::memcpy(&selector, frame + c.selector, sizeof selector);
+    std::string category;
+    if (c.known) {
+        category = *c.known;
+    } else if (light.category_slot != ir::kNoSlot) {
+        // What the light's run left in its __category (null is the empty string).
+        const std::string* s;
+        std::memcpy(&s, frame + light.base + light.program.layout.slots[light.category_slot].offset, sizeof s);
+        if (s) category = *s;
+    }
+    store_uniform_mask(frame + c.result, p.layout.width, category_matches(selector ? *selector : "", category));
+}
+
+void reset_light_random(uint8_t*, void* state, uint32_t) {
+    RunState& st = *static_cast<RunState*>(state);
+    for (std::vector<uint32_t>& counts : st.random_counts)
+        for (uint32_t i = 0; i < st.block_count; ++i) counts[st.block_start + i] = 0;
+}
+
+} // namespace sljit::jit

@@ -1,0 +1,333 @@
+// A group's lights in the surface's code, as jit/interp/executor_lighting.cpp, light_set.cpp
+// and builtins_messages.cpp run them. The lights are known when the surface compiles, so an
+// illuminance runs each light's own code inline (LightFrameOps: its frame nested in the
+// surface's), unless the light's last run covered these lanes at this position; then the
+// loop's body is lowered once per light, on the lanes the light lit inside the loop's cone,
+// so lightsource() there reads that light's frame directly. ambient() sums the ambient
+// lights the same way.
+#include "jit/common/lowering.h"
+
+#include "jit/common/light_ops.h"
+#include "jit/common/light_runtime.h"
+#include "jit/common/synthetic_builtins.h"
+
+#include "runtime/ref/types.h"
+
+#include <cmath>
+#include <limits>
+
+namespace sljit::jit {
+
+using ir::Kind;
+
+namespace {
+
+// ref::dot and ref::normalize (runtime/ref) in vector ops: the same operations in the same
+// order, so the cone test has the interpreter's bits.
+class ConeMath {
+public:
+    explicit ConeMath(VectorOps& o) : o_(o) {}
+    using V3 = std::vector<Vec>;
+
+    Vec dot(const V3& a, const V3& b) {
+        Vec xy = add(mul(a[0], b[0]), mul(a[1], b[1]));
+        return add(xy, mul(a[2], b[2]));
+    }
+    // (0,0,0) below the smallest normal squared length, for NaN and when it overflows even
+    // after scaling by 2^-80.
+    V3 normalize(const V3& v) {
+        const Vec inf = o_.broadcast(std::numeric_limits<float>::infinity());
+        Mask over = o_.compare(CmpOp::Eq, dot(v, v), inf);
+        V3 w(3);
+        for (size_t c = 0; c < 3; ++c) w[c] = o_.select(over, mul(v[c], o_.broadcast(0x1p-80f)), v[c]);
+        Vec d = dot(w, w);
+        Mask ok = o_.mask_binary(MaskOp::And, o_.compare(CmpOp::Ge, d, o_.broadcast(ref::kSmallestNormal)),
+                                 o_.compare(CmpOp::Lt, d, inf));
+        Vec len = o_.unary(UnaryOp::Sqrt, d);
+        V3 r(3);
+        for (size_t c = 0; c < 3; ++c)
+            r[c] = o_.select(ok, o_.binary(BinaryOp::Div, w[c], len), o_.broadcast(0.0f));
+        return r;
+    }
+
+private:
+    Vec add(Vec a, Vec b) { return o_.binary(BinaryOp::Add, a, b); }
+    Vec mul(Vec a, Vec b) { return o_.binary(BinaryOp::Mul, a, b); }
+    VectorOps& o_;
+};
+
+// interp::varying_v3 of executor_lighting.cpp: where illuminance puts L, Cl and Ol.
+const SlotStorage* varying_v3(const ir::Function& fn, const FrameLayout& layout, const char* name) {
+    const ir::SlotId id = fn.find_slot(name);
+    if (id == ir::kNoSlot || fn.slots[id].type != ir::varying(Kind::V3)) return nullptr;
+    return &layout.slots[id];
+}
+
+// The light's global v3 `name` (light_set.cpp global_v3): its slot, else none (zero).
+const SlotStorage* light_v3(const LightProgram& lp, const char* name) {
+    const ir::SlotId id = lp.program.fn.find_slot(name);
+    if (id == ir::kNoSlot || lp.program.fn.slots[id].kind != ir::SlotKind::Global ||
+        lp.program.fn.slots[id].type.kind != Kind::V3 || lp.program.fn.slots[id].type.is_array())
+        return nullptr;
+    return &lp.program.layout.slots[id];
+}
+
+} // namespace
+
+std::vector<Vec> Lowering::reflection_for_lights() {
+    bool solar = false;
+    for (const LightProgram& lp : program_.lights) solar = solar || lp.uses_solar;
+    if (!solar) return {};
+    ops_.call_helper(&group_reflection, 0);
+    std::vector<Vec> r;
+    for (int c = 0; c < 3; ++c) r.push_back(ops_.load(program_.reflection_out + c * layout_.lane_bytes()));
+    return r;
+}
+
+Mask Lowering::check_category(Ptr selector, uint32_t light, const std::string* known) {
+    CategoryCheck check;
+    check.selector = layout_.scratch;
+    check.light = light;
+    check.known = known;
+    check.result = layout_.scratch + 64;
+    ops_.store_ptr(check.selector, selector);
+    program_.category_checks.push_back(check);
+    ops_.call_helper(&category_check, uint32_t(program_.category_checks.size() - 1));
+    return ops_.load_mask(check.result);
+}
+
+// A fresh run of light `l` on `region` (light_set.cpp shade) unless its last run covers
+// those lanes at the same position (and R, when a light of the group uses it).
+void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection,
+                         Mask region) {
+    LightProgram& lp = program_.lights[l];
+    const FrameLayout& ll = lp.program.layout;
+    const int32_t lane = layout_.lane_bytes();
+    Label done = ops_.new_label();
+    Mask covered = ops_.load_mask(lp.cache_lanes);
+    for (int c = 0; c < 3; ++c)
+        covered = ops_.mask_binary(MaskOp::And, covered,
+                                   ops_.compare(CmpOp::Eq, ops_.load(lp.cache_position + c * lane), position[size_t(c)]));
+    for (size_t c = 0; c < reflection.size(); ++c)
+        covered = ops_.mask_binary(MaskOp::And, covered,
+                                   ops_.compare(CmpOp::Eq, ops_.load(lp.cache_reflection + int32_t(c) * lane), reflection[c]));
+    ops_.branch_if_none(ops_.mask_binary(MaskOp::AndNot, region, covered), done);
+
+    ops_.store_mask(lp.cache_lanes, region);
+    for (int c = 0; c < 3; ++c) ops_.store(lp.cache_position + c * lane, position[size_t(c)]);
+    for (size_t c = 0; c < reflection.size(); ++c) ops_.store(lp.cache_reflection + int32_t(c) * lane, reflection[c]);
+
+    // A fresh executor's state: every non-parameter slot zero, nothing lit, the region live.
+    const int32_t base = lp.base;
+    Vec zero = ops_.broadcast(0.0f);
+    for (int32_t at = int32_t(ll.params_end); at < ll.entry_mask; at += lane) ops_.store(base + at, zero);
+    ops_.store_mask(base + ll.lit, ops_.mask_const(false));
+    for (int c = 0; c < 3; ++c) {
+        ops_.store(base + ll.light_dir + c * lane, zero);
+        ops_.store(base + ll.surface_point + c * lane, position[size_t(c)]);
+        if (!reflection.empty()) ops_.store(base + ll.reflection + c * lane, reflection[size_t(c)]);
+    }
+    ops_.store_mask(base + ll.entry_mask, region);
+    for (const LightGlobal& g : lp.globals) {
+        const SlotStorage& to = ll.slots[g.slot];
+        for (int c = 0; c < to.comps; ++c) {
+            Vec v;
+            switch (g.source) {
+            case LightGlobal::Source::Position:
+                if (to.comps != 3) continue;
+                v = position[size_t(c)];
+                break;
+            case LightGlobal::Source::CallerSlot:
+                v = ops_.load(g.from + c * lane);
+                if (g.present >= 0) v = ops_.select(ops_.load_mask(g.present), v, zero);
+                break;
+            case LightGlobal::Source::Staged: v = ops_.load(g.from + c * lane); break;
+            case LightGlobal::Source::Zero: continue;
+            }
+            ops_.store(base + to.offset + c * lane, v);
+        }
+    }
+
+    LightFrameOps light_ops(ops_, program_, l);
+    Lowering light(lp.program, light_ops, kernel_target_, approximate_math_);
+    if (lp.random_sites) light_ops.call_helper(&reset_light_random, 0);
+    if (!lp.program.init_once) light.lower_init(); // else once per batch (batch_runner.cpp)
+    light.lower_body();
+    for (const std::string& e : light.errors()) fail(e);
+    ops_.bind(done);
+}
+
+// illuminance([category,] position [, axis, angle]) (executor_lighting.cpp): for each light
+// of the group that can match the category, in the group's order, the body runs on the lanes
+// of the region that the light lit and whose L lies in the cone, with L, Cl and Ol set there.
+void Lowering::lower_illuminance(const ir::Inst& inst) {
+    if (program_.lights.empty()) return; // alone: no lights, the body runs zero times
+    const size_t n = inst.ops.size();
+    const bool has_category = n == 2 || n == 4;
+    size_t k = 0;
+    const ir::ValueId category = has_category ? inst.ops[k++] : ir::kNoValue;
+    const ir::ValueId position = inst.ops[k++];
+    const bool cone = n > k + 1;
+    const int32_t lane = layout_.lane_bytes();
+
+    Label done = ops_.new_label();
+    Mask region = inst.mask != ir::kNoValue ? mask(inst.mask) : entry_mask();
+    ops_.branch_if_none(region, done);
+    std::vector<Vec> p;
+    for (int c = 0; c < 3; ++c) p.push_back(comp(position, c));
+    const std::vector<Vec> r = reflection_for_lights();
+
+    // A constant selector decides each light with a known category now.
+    const std::string* selector = nullptr;
+    if (has_category && regs(category).is_const) selector = regs(category).const_string;
+    const bool runtime_selector = has_category && !selector;
+
+    ConeMath m(ops_);
+    std::vector<Vec> axis;
+    Vec cos_angle;
+    bool inline_cone = false;
+    if (cone) {
+        const ir::ValueId angle = inst.ops[k + 1];
+        inline_cone = regs(angle).is_const;
+        if (inline_cone) {
+            for (int c = 0; c < 3; ++c) axis.push_back(comp(inst.ops[k], c));
+            axis = m.normalize(axis);
+            // in_cone's std::cos on the float angle, as the interpreter computes it.
+            cos_angle = ops_.broadcast(std::cos(regs(angle).constant[0]));
+        }
+    }
+
+    const SlotStorage* to_l = varying_v3(fn_, layout_, "L");
+    const SlotStorage* to_cl = varying_v3(fn_, layout_, "Cl");
+    const SlotStorage* to_ol = varying_v3(fn_, layout_, "Ol");
+    for (uint32_t l = 0; l < program_.lights.size(); ++l) {
+        const LightProgram& lp = program_.lights[l];
+        if (lp.ambient) continue;
+        if (has_category && !runtime_selector && lp.category && !category_matches(*selector, *lp.category)) continue;
+        Label next = ops_.new_label();
+        if (runtime_selector && lp.category)
+            ops_.branch_if_none(check_category(ptr(category), l, &*lp.category), next);
+        run_light(l, p, r, region);
+
+        const FrameLayout& ll = lp.program.layout;
+        Mask on = ops_.mask_binary(MaskOp::And, ops_.load_mask(lp.base + ll.lit), region);
+        if (has_category && !lp.category) // computed: known after the run
+            on = ops_.mask_binary(MaskOp::And, on,
+                                  check_category(runtime_selector ? ptr(category) : ops_.const_ptr(selector), l, nullptr));
+        std::vector<Vec> L;
+        for (int c = 0; c < 3; ++c) L.push_back(ops_.unary(UnaryOp::Neg, ops_.load(lp.base + ll.light_dir + c * lane)));
+        if (cone && inline_cone) {
+            on = ops_.mask_binary(MaskOp::And, on, ops_.compare(CmpOp::Ge, m.dot(m.normalize(L), axis), cos_angle));
+        } else if (cone) {
+            std::vector<Vec> axis_arg, angle_arg{comp(inst.ops[k + 1], 0)};
+            for (int c = 0; c < 3; ++c) axis_arg.push_back(comp(inst.ops[k], c));
+            CallSite site;
+            site.callee = "$in_cone";
+            site.fn = cone_builtin();
+            const int32_t at = emit_synthetic(std::move(site), {{Kind::V3, L}, {Kind::V3, axis_arg}, {Kind::F32, angle_arg}},
+                                              Kind::B, on);
+            on = ops_.mask_binary(MaskOp::And, on, ops_.load_mask(at));
+        }
+        ops_.branch_if_none(on, next);
+
+        const SlotStorage* cl = light_v3(lp, "Cl");
+        const SlotStorage* ol = light_v3(lp, "Ol");
+        for (int c = 0; c < 3; ++c) {
+            auto light_comp = [&](const SlotStorage* s) {
+                return s ? ops_.load(lp.base + s->offset + c * lane) : ops_.broadcast(0.0f);
+            };
+            if (to_l) ops_.store_masked(to_l->offset + c * lane, L[size_t(c)], on);
+            if (to_cl) ops_.store_masked(to_cl->offset + c * lane, light_comp(cl), on);
+            if (to_ol) ops_.store_masked(to_ol->offset + c * lane, light_comp(ol), on);
+        }
+        const Mask saved_mask = light_mask_;
+        const int saved_light = current_light_;
+        light_mask_ = on;
+        current_light_ = int(l);
+        lower_region(inst.regions[0]);
+        light_mask_ = saved_mask;
+        current_light_ = saved_light;
+        ops_.bind(next);
+    }
+    ops_.bind(done);
+}
+
+bool Lowering::lower_group_call(const ir::Inst& inst) {
+    if (inst.name == "lightsource.f.sa" && current_light_ >= 0) {
+        lower_lightsource(inst);
+        return true;
+    }
+    if (inst.name == "__ambientlights.c." && !program_.lights.empty()) {
+        lower_ambient(inst);
+        return true;
+    }
+    return false;
+}
+
+// lightsource(name, var) in the body for the current light (builtins_messages.cpp): the
+// light's parameter `name` after its run, copied into var on the call's lanes when its kind
+// and count fit (and a varying one does not go into a uniform var); the result says whether.
+void Lowering::lower_lightsource(const ir::Inst& inst) {
+    const LightProgram& lp = program_.lights[size_t(current_light_)];
+    const ValueRegs& name = regs(inst.ops[0]);
+    if (!name.is_const || !name.const_string)
+        return fail("lightsource() with a parameter name computed at run time (the JIT needs a constant name)");
+    ir::SlotId var = ir::kNoSlot;
+    for (const ir::SlotArg& a : inst.slot_args)
+        if (a.pos == 1 && a.slot < fn_.slots.size()) var = a.slot;
+    const ir::SlotId param = lp.program.fn.find_slot(*name.const_string);
+    bool found = var != ir::kNoSlot && param != ir::kNoSlot && lp.program.fn.slots[param].kind == ir::SlotKind::Param;
+    if (found) {
+        const ir::Type pt = lp.program.fn.slots[param].type, vt = fn_.slots[var].type;
+        found = pt.kind == vt.kind && pt.count == vt.count && (vt.varying || !pt.varying);
+    }
+    if (found) {
+        const SlotStorage& from = lp.program.layout.slots[param];
+        const SlotStorage& to = layout_.slots[var];
+        const bool varying = fn_.slots[var].type.varying;
+        Mask lanes = inst.mask != ir::kNoValue ? mask(inst.mask) : entry_mask();
+        for (uint32_t e = 0; e < to.elems; ++e) {
+            if (fn_.slots[var].type.kind == Kind::Str) {
+                ops_.store_ptr(to.offset + int32_t(e) * 8, ops_.load_ptr(lp.base + from.offset + int32_t(e) * 8));
+                continue;
+            }
+            for (int c = 0; c < to.comps; ++c) {
+                const int32_t at = int32_t(e * to.elem_bytes) + c * layout_.lane_bytes();
+                Vec v = ops_.load(lp.base + from.offset + at);
+                if (varying) ops_.store_masked(to.offset + at, v, lanes);
+                else ops_.store(to.offset + at, v);
+            }
+        }
+    }
+    ValueRegs& result = def(inst);
+    result.is_const = true;
+    result.constant[0] = found ? 1.0f : 0.0f;
+}
+
+// ambient() (group_runner.cpp): Σ Cl of the ambient lights at the caller's P, on the call's
+// lanes, in the group's order; 0 elsewhere.
+void Lowering::lower_ambient(const ir::Inst& inst) {
+    const int32_t lane = layout_.lane_bytes();
+    Vec zero = ops_.broadcast(0.0f);
+    std::vector<Vec> sum(3, zero);
+    const CallerGlobal& at = program_.caller_P;
+    if (at.offset >= 0) {
+        Mask region = inst.mask != ir::kNoValue ? mask(inst.mask) : entry_mask();
+        if (at.present >= 0) region = ops_.mask_binary(MaskOp::And, region, ops_.load_mask(at.present));
+        std::vector<Vec> p;
+        for (int c = 0; c < 3; ++c) p.push_back(ops_.load(at.offset + c * lane));
+        const std::vector<Vec> r = reflection_for_lights();
+        for (uint32_t l = 0; l < program_.lights.size(); ++l) {
+            const LightProgram& lp = program_.lights[l];
+            if (!lp.ambient) continue;
+            run_light(l, p, r, region);
+            if (const SlotStorage* cl = light_v3(lp, "Cl"))
+                for (int c = 0; c < 3; ++c)
+                    sum[size_t(c)] = ops_.binary(BinaryOp::Add, sum[size_t(c)], ops_.load(lp.base + cl->offset + c * lane));
+        }
+        for (int c = 0; c < 3; ++c) sum[size_t(c)] = ops_.select(region, sum[size_t(c)], zero);
+    }
+    set_vecs(inst, std::move(sum));
+}
+
+} // namespace sljit::jit
