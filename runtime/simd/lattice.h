@@ -7,7 +7,7 @@
 namespace sljit::rt::HWY_NAMESPACE {
 
 // ref::mix32 (MurmurHash3's fmix32): vpmulld / mul.4s and shifts, wrapping like uint32.
-inline VU mix32(VU h) {
+HWY_INLINE VU mix32(VU h) {
     h = hn::Xor(h, hn::ShiftRight<16>(h));
     h = h * splat_u32(0x85ebca6bu);
     h = hn::Xor(h, hn::ShiftRight<13>(h));
@@ -15,13 +15,13 @@ inline VU mix32(VU h) {
     return hn::Xor(h, hn::ShiftRight<16>(h));
 }
 
-inline VU hash_step(VU h, VU coordinate) {
+HWY_INLINE VU hash_step(VU h, VU coordinate) {
     return mix32(hn::Xor(h, coordinate));
 }
 
 // ref::unit_from_hash: (h >> 8)·2^-24, exact (24 bits convert exactly, the scale is a power
 // of two).
-inline VF unit_from_hash(VU h) {
+HWY_INLINE VF unit_from_hash(VU h) {
     VI top = hn::BitCast(DI(), hn::ShiftRight<8>(h));
     return hn::ConvertTo(DF(), top) * splat(1.0f / 16777216.0f);
 }
@@ -31,7 +31,7 @@ inline VF unit_from_hash(VU h) {
 // r = f - floor(f·2^-32)·2^32 is f mod 2^32 exactly (a multiple of 2^8 below 2^32 has at most
 // 24 significant bits), and r is converted as an unsigned value. From 2^56 on r is 0, which
 // is also what the reference's clamp to ±2^62 gives.
-inline VU wrap32_of_integral(VF f) {
+HWY_INLINE VU wrap32_of_integral(VF f) {
     const DI di;
     const DU du;
     VU small = hn::BitCast(du, hn::ConvertTo(di, f));
@@ -52,7 +52,7 @@ struct Lattice {
     VF floor; // floor(x) as a float, for pnoise's periodic wrap
 };
 
-inline Lattice lattice_coord(VF x) {
+HWY_INLINE Lattice lattice_coord(VF x) {
     x = hn::IfThenElseZero(hn::IsFinite(x), x);
     VF f = hn::Floor(x);
     return {wrap32_of_integral(f), x - f, f};

@@ -20,7 +20,7 @@ template <int D> struct Corners {
     VF frac[D];
 };
 
-template <int D> Corners<D> plain_corners(const float* in) {
+template <int D> HWY_INLINE Corners<D> plain_corners(const float* in) {
     Corners<D> c;
 #pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
@@ -32,10 +32,27 @@ template <int D> Corners<D> plain_corners(const float* in) {
     return c;
 }
 
+// The lanes of periodic_cell's vector path that it cannot take, through the int64 scalar code;
+// out of line, so the usual path stays small enough to inline.
+HWY_NOINLINE void periodic_cell_wide_lanes(VF x, VF p, MF wide, VU& lo, VU& hi) {
+    constexpr size_t kMax = HWY_MAX_BYTES / sizeof(float);
+    alignas(64) float xs[kMax], ps[kMax];
+    alignas(64) uint32_t los[kMax], his[kMax], wides[kMax];
+    hn::Store(x, DF(), xs);
+    hn::Store(p, DF(), ps);
+    hn::Store(lo, DU(), los);
+    hn::Store(hi, DU(), his);
+    hn::Store(hn::VecFromMask(DU(), to_u32_mask(wide)), DU(), wides);
+    for (size_t i = 0; i < lanes(); ++i)
+        if (wides[i]) periodic_cell_scalar(xs[i], ps[i], &los[i], &his[i]);
+    lo = hn::Load(DU(), los);
+    hi = hn::Load(DU(), his);
+}
+
 // ref's modulo floor(x) mod floor(p) in int32 lanes, valid while both are below 2^24: the
 // float quotient is then within one of the true one, and one correction each way fixes it.
 // Lanes beyond that (rare: huge periods or coordinates) go through the int64 scalar code.
-inline void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
+HWY_INLINE void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
     const DI di;
     VF period = hn::Floor(hn::IfThenElseZero(hn::IsFinite(p), p));
     MF periodic = period >= splat(1.0f);
@@ -54,23 +71,10 @@ inline void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
     const MU periodic_u = to_u32_mask(periodic);
     lo = hn::IfThenElse(periodic_u, hn::BitCast(DU(), r), l.cell);
     hi = hn::IfThenElse(periodic_u, hn::BitCast(DU(), next), l.cell + splat_u32(1));
-    if (hn::AllFalse(DF(), wide)) return;
-
-    constexpr size_t kMax = HWY_MAX_BYTES / sizeof(float);
-    alignas(64) float xs[kMax], ps[kMax];
-    alignas(64) uint32_t los[kMax], his[kMax], wides[kMax];
-    hn::Store(x, DF(), xs);
-    hn::Store(p, DF(), ps);
-    hn::Store(lo, DU(), los);
-    hn::Store(hi, DU(), his);
-    hn::Store(hn::VecFromMask(DU(), to_u32_mask(wide)), DU(), wides);
-    for (size_t i = 0; i < lanes(); ++i)
-        if (wides[i]) periodic_cell_scalar(xs[i], ps[i], &los[i], &his[i]);
-    lo = hn::Load(DU(), los);
-    hi = hn::Load(DU(), his);
+    if (!hn::AllFalse(DF(), wide)) periodic_cell_wide_lanes(x, p, wide, lo, hi);
 }
 
-template <int D> Corners<D> periodic_corners(const float* in) {
+template <int D> HWY_INLINE Corners<D> periodic_corners(const float* in) {
     Corners<D> c;
 #pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
@@ -82,10 +86,29 @@ template <int D> Corners<D> periodic_corners(const float* in) {
     return c;
 }
 
+// Bit kBit of h moved to the sign bit, the other bits clear: xor it into a float to negate
+// where the bit is set (exact, as -x is).
+template <int kBit> HWY_INLINE VU sign_of_bit(VU h) {
+    VU at_sign = hn::ShiftLeft<31 - kBit>(h);
+    if constexpr (kBit == 0) return at_sign; // the shift already cleared the rest
+    return hn::And(at_sign, splat_u32(0x80000000u));
+}
+
+// Bit kBit of h ? yes : no. AVX2 has no mask registers and blendvps reads only the sign bit,
+// so a shift is the whole test there; AVX-512 (vptestmd) and NEON (cmtst) test a bit in one
+// instruction.
+template <int kBit> HWY_INLINE VF select_on_bit(VU h, VF yes, VF no) {
+#if HWY_TARGET == HWY_AVX2
+    return hn::IfNegativeThenElse(hn::BitCast(DF(), hn::ShiftLeft<31 - kBit>(h)), yes, no);
+#else
+    return hn::IfThenElse(to_float_mask(hn::TestBit(h, splat_u32(1u << kBit))), yes, no);
+#endif
+}
+
 // g·d for the corner hash h, the gradient sets of ref/noise.cpp in branch-free form. Products
 // with ±1 and ±2 are exact and zero terms only change the sign of a zero sum, which the final
 // 0.5 + … removes, so the sums round exactly as the reference's table form does.
-template <int D> VF gradient_dot(VU h, const VF (&d)[D]) {
+template <int D> HWY_INLINE VF gradient_dot(VU h, const VF (&d)[D]) {
     if constexpr (D == 1) {
         // g = (h >> 8)·2^-23 - 1, uniform on [-1, 1) (both steps exact).
         VF top = hn::ConvertTo(DF(), hn::BitCast(DI(), hn::ShiftRight<8>(h)));
@@ -94,18 +117,24 @@ template <int D> VF gradient_dot(VU h, const VF (&d)[D]) {
     } else if constexpr (D == 2) {
         // (±1, ±2) or (±2, ±1): bit 2 doubles the first coordinate instead of the second,
         // bits 0 and 1 negate the first and second term.
-        MF first_doubled = to_float_mask(hn::TestBit(h, splat_u32(4)));
-        VF a = hn::IfThenElse(first_doubled, d[0] + d[0], d[0]);
-        VF b = hn::IfThenElse(first_doubled, d[1], d[1] + d[1]);
-        return flip_sign(a, hn::ShiftLeft<31>(h)) + flip_sign(b, hn::ShiftLeft<30>(h));
+        VF a = select_on_bit<2>(h, d[0] + d[0], d[0]);
+        VF b = select_on_bit<2>(h, d[1], d[1] + d[1]);
+        return flip_sign(a, sign_of_bit<0>(h)) + flip_sign(b, sign_of_bit<1>(h));
     } else if constexpr (D == 3) {
-        // Perlin 2002: u = h < 8 ? x : y, v = h < 4 ? y : (h == 12 || h == 14 ? x : z).
-        VU h15 = hn::And(h, splat_u32(15));
-        VF u = hn::IfThenElse(to_float_mask(hn::TestBit(h, splat_u32(8))), d[1], d[0]);
+        // Perlin 2002: u = h < 8 ? x : y, v = h < 4 ? y : (h == 12 || h == 14 ? x : z), with h
+        // its low four bits; bits 0 and 1 negate u and v.
+        VF u = select_on_bit<3>(h, d[1], d[0]);
+#if HWY_TARGET == HWY_AVX2
+        // v as a tree of bit selects (one shift and one blendvps each): bit 2 ? (bit 3 ?
+        // (bit 0 ? z : x) : z) : (bit 3 ? z : y).
+        VF v_bit2 = select_on_bit<3>(h, select_on_bit<0>(h, d[2], d[0]), d[2]);
+        VF v = select_on_bit<2>(h, v_bit2, select_on_bit<3>(h, d[2], d[1]));
+#else
         MF v_is_y = to_float_mask(hn::And(h, splat_u32(12)) == hn::Zero(DU()));
-        MF v_is_x = to_float_mask(hn::And(h15, splat_u32(13)) == splat_u32(12));
+        MF v_is_x = to_float_mask(hn::And(h, splat_u32(13)) == splat_u32(12));
         VF v = hn::IfThenElse(v_is_y, d[1], hn::IfThenElse(v_is_x, d[0], d[2]));
-        return flip_sign(u, hn::ShiftLeft<31>(h)) + flip_sign(v, hn::ShiftLeft<30>(h));
+#endif
+        return flip_sign(u, sign_of_bit<0>(h)) + flip_sign(v, sign_of_bit<1>(h));
     } else {
         // The 4-cube's edge midpoints: coordinate (h >> 3) & 3 is zero; the other three, in
         // order, get the signs of bits 0, 1, 2.
@@ -116,20 +145,20 @@ template <int D> VF gradient_dot(VU h, const VF (&d)[D]) {
         VF a = hn::IfThenElse(skip0, d[1], d[0]);
         VF b = hn::IfThenElse(skip_to1, d[2], d[1]);
         VF c = hn::IfThenElse(skip_to2, d[3], d[2]);
-        return (flip_sign(a, hn::ShiftLeft<31>(h)) + flip_sign(b, hn::ShiftLeft<30>(h))) +
-               flip_sign(c, hn::ShiftLeft<29>(h));
+        return (flip_sign(a, sign_of_bit<0>(h)) + flip_sign(b, sign_of_bit<1>(h))) +
+               flip_sign(c, sign_of_bit<2>(h));
     }
 }
 
 // Perlin's quintic, ((t·t)·t)·(t·(t·6 - 15) + 10); the fast tier fuses the inner Horner.
-template <Precision P> VF fade(VF t) {
+template <Precision P> HWY_INLINE VF fade(VF t) {
     if constexpr (P == Precision::Fast)
         return ((t * t) * t) *
                hn::MulAdd(t, hn::MulAdd(t, splat(6.0f), splat(-15.0f)), splat(10.0f));
     return ((t * t) * t) * (t * (t * splat(6.0f) - splat(15.0f)) + splat(10.0f));
 }
 
-template <Precision P> VF lerp(VF t, VF a, VF b) {
+template <Precision P> HWY_INLINE VF lerp(VF t, VF a, VF b) {
     if constexpr (P == Precision::Fast) return hn::MulAdd(t, b - a, a);
     return a + t * (b - a);
 }
@@ -138,7 +167,7 @@ template <Precision P> VF lerp(VF t, VF a, VF b) {
 // per pair of corners), then the corner values are lerped along x, y, z, w.
 // The loops below are over compile-time counts; they are unrolled so the corner arrays
 // live in registers (GCC keeps them in memory otherwise).
-template <int D, Precision P> VF gradient_noise(const Corners<D>& c, uint32_t seed) {
+template <int D, Precision P> HWY_INLINE VF gradient_noise(const Corners<D>& c, uint32_t seed) {
     constexpr int kCorners = 1 << D;
     VU h[kCorners];
     h[0] = splat_u32(seed);

@@ -65,9 +65,10 @@ inline MU to_u32_mask(MF m) {
     return hn::RebindMask(DU(), m);
 }
 
-// Flips the sign of x where bit 31 of `sign` is set: an exact negation, as -x is.
-inline VF flip_sign(VF x, VU sign) {
-    return hn::Xor(x, hn::BitCast(DF(), hn::And(sign, splat_u32(0x80000000u))));
+// Flips the sign of x where `sign` has bit 31 set: an exact negation, as -x is. Every other
+// bit of `sign` must be clear.
+HWY_INLINE VF flip_sign(VF x, VU sign) {
+    return hn::Xor(x, hn::BitCast(DF(), sign));
 }
 
 } // namespace sljit::rt::HWY_NAMESPACE
