@@ -25,25 +25,42 @@ constexpr Basis kBases[kSplineBases] = {
 // Up to this many segments the kernel selects knots instead of gathering them.
 constexpr int kMaxSelectSegments = 8;
 
-// Row `row` of M times the four knots: nonzero entries only, in order (so an infinite knot
-// never meets a zero coefficient), divided unless the divisor is 1; an all-zero row is 0.
-template <int B, Precision P> VF coefficient(int row, const VF (&k)[4]) {
-    constexpr Basis b = kBases[B];
-    VF sum = hn::Zero(DF());
-    bool any = false;
-    for (int j = 0; j < 4; ++j) {
-        const int m = b.m[row][j];
-        if (m == 0) continue;
-        if constexpr (P == Precision::Fast) {
-            sum = hn::MulAdd(splat(float(m) / float(b.divisor)), k[j], sum);
+// Σ M[Row][j]·k[j] over the nonzero entries from column J on, in order (so an infinite knot
+// never meets a zero coefficient); Started: `sum` already holds a term (the first term starts
+// the sum, as in ref, rather than being added to 0, which would turn a -0 into +0). Expanded
+// at compile time: GCC does not unroll the equivalent loop over a constexpr row.
+template <int B, int Row, Precision P, int J = 0, bool Started = false>
+HWY_INLINE VF row_sum(const VF (&k)[4], VF sum) {
+    if constexpr (J == 4) {
+        return sum;
+    } else {
+        constexpr Basis b = kBases[B];
+        constexpr int m = b.m[Row][J];
+        if constexpr (m == 0) {
+            return row_sum<B, Row, P, J + 1, Started>(k, sum);
+        } else if constexpr (P == Precision::Fast) {
+            VF next = hn::MulAdd(splat(float(m) / float(b.divisor)), k[J], sum);
+            return row_sum<B, Row, P, J + 1, true>(k, next);
         } else {
-            VF term = splat(float(m)) * k[j];
-            sum = any ? sum + term : term;
+            VF term = splat(float(m)) * k[J];
+            if constexpr (Started) return row_sum<B, Row, P, J + 1, true>(k, sum + term);
+            return row_sum<B, Row, P, J + 1, true>(k, term);
         }
-        any = true;
     }
-    if constexpr (P == Precision::Exact)
-        if (b.divisor != 1) return sum / splat(float(b.divisor));
+}
+
+// Row `Row` of M times the four knots, divided unless the divisor is 1 (the fast tier folds
+// the divisor into the entries); an all-zero row is 0. A power-of-two divisor is applied as a
+// multiply by its reciprocal: both round the same exact quotient, so the result is
+// bit-identical, and a multiply is several times cheaper than a divide.
+template <int B, int Row, Precision P> HWY_INLINE VF coefficient(const VF (&k)[4]) {
+    constexpr Basis b = kBases[B];
+    VF sum = row_sum<B, Row, P>(k, hn::Zero(DF()));
+    if constexpr (P == Precision::Exact && b.divisor != 1) {
+        if constexpr ((b.divisor & (b.divisor - 1)) == 0)
+            return sum * splat(1.0f / float(b.divisor));
+        return sum / splat(float(b.divisor));
+    }
     return sum;
 }
 
@@ -86,8 +103,8 @@ void spline_kernel(const float* in, float* out, uint32_t count) {
                 k[j] = hn::GatherIndex(DF(), knots, index);
             }
         }
-        VF c0 = coefficient<B, P>(0, k), c1 = coefficient<B, P>(1, k);
-        VF c2 = coefficient<B, P>(2, k), c3 = coefficient<B, P>(3, k);
+        VF c0 = coefficient<B, 0, P>(k), c1 = coefficient<B, 1, P>(k);
+        VF c2 = coefficient<B, 2, P>(k), c3 = coefficient<B, 3, P>(k);
         VF r = P == Precision::Fast ? hn::MulAdd(hn::MulAdd(hn::MulAdd(c0, t, c1), t, c2), t, c3)
                                     : ((c0 * t + c1) * t + c2) * t + c3;
         store_result(out, size_t(c), r);
