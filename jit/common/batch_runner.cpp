@@ -152,8 +152,11 @@ size_t random_site_count(const ir::Function& fn) {
 }
 
 // The state of a light's code: its program and overrides; counters per point of the batch.
-std::unique_ptr<RunState> light_state(const LightProgram& lp, size_t n, const interp::RunOptions& options) {
+std::unique_ptr<RunState> light_state(const LightProgram& lp, RunState& caller, size_t n,
+                                      const interp::RunOptions& options) {
     auto st = std::make_unique<RunState>();
+    st->owned_group = caller_view(caller, *st);
+    st->group = st->owned_group.get();
     st->program = &lp.program;
     st->owned_options = options;
     st->owned_options.params = lp.params;
@@ -245,7 +248,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     st.random_counts.assign(random_site_count(p.fn), std::vector<uint32_t>(n, 0));
     st.prints_total.assign(p.sites.size(), 0);
     st.slot_values.resize(p.fn.slots.size());
-    for (const LightProgram& lp : p.lights) st.lights.push_back(light_state(lp, n, options));
+    for (const LightProgram& lp : p.lights) st.lights.push_back(light_state(lp, st, n, options));
 
     const uint32_t frame_bytes = std::max(p.frame_bytes, p.layout.total);
     std::unique_ptr<uint8_t, FreeFrame> frame(static_cast<uint8_t*>(std::aligned_alloc(64, frame_bytes)));
@@ -279,6 +282,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
             if (start == 0 && l < light_inits.size() && light_inits[l]) {
                 // Uniform initializers without side effects: once, on the first block's lanes.
                 std::memcpy(light_frame + lp.program.layout.entry_mask, frame.get() + p.layout.entry_mask, size_t(w) * 4);
+                ls.caller_frame = frame.get();
                 light_inits[l](light_frame, &ls);
                 take_light_messages(st, ls);
             }

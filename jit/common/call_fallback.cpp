@@ -100,7 +100,7 @@ void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
             if (site.reads_shader || p.fn.slots[s].kind == ir::SlotKind::Global)
                 read_slot(frame, p.layout.slots[s], p.fn.slots[s].type, width, st.slot_values[s]);
         c.slots = &st.slot_values;
-        if (site.reads_shader) c.group = &group;
+        if (site.reads_shader) c.group = st.group ? st.group : &group; // a light asks its group
     }
     Value<float> result;
     if (!site.result.is_void()) {

@@ -2,6 +2,7 @@
 // become run errors.
 #include "jit/common/light_runtime.h"
 
+#include "jit/common/frame_values.h"
 #include "jit/common/run_state.h"
 #include "jit/interp/light_geometry.h"
 
@@ -36,7 +37,35 @@ ref::Vec3<float> lane_v3(const uint8_t* frame, int32_t offset, int width, uint32
     return {load_f(at), load_f(at + width * 4), load_f(at + 2 * width * 4)};
 }
 
+class CallerView final : public interp::GroupHooks<float> {
+public:
+    CallerView(RunState& caller, const RunState& light) : caller_(caller), light_(light) {}
+    interp::ShaderView<float> shader(ir::ShaderKind kind) const override {
+        const ShaderProgram& p = *caller_.program;
+        if (kind != p.fn.kind || !light_.caller_frame) return {};
+        for (size_t s = 0; s < p.fn.slots.size(); ++s)
+            read_slot(light_.caller_frame, p.layout.slots[s], p.fn.slots[s].type, p.layout.width, caller_.slot_values[s]);
+        return {&p.fn, &caller_.slot_values};
+    }
+    std::vector<const interp::LightSample<float>*> lights(const interp::ShaderView<float>&,
+                                                          const interp::Value<float>&, const std::string&,
+                                                          const std::vector<uint8_t>&) override {
+        return {};
+    }
+    void ambient(const interp::ShaderView<float>&, const std::vector<uint8_t>&, interp::Value<float>& out) override {
+        for (uint32_t i = 0; i < out.width; ++i) out.set3(i, {0, 0, 0});
+    }
+
+private:
+    RunState& caller_;
+    const RunState& light_;
+};
+
 } // namespace
+
+std::unique_ptr<interp::GroupHooks<float>> caller_view(RunState& caller, const RunState& light) {
+    return std::make_unique<CallerView>(caller, light);
+}
 
 void take_light_messages(RunState& st, RunState& light) {
     for (std::string& e : light.errors) st.errors.push_back("light " + std::move(e));
@@ -54,6 +83,7 @@ void light_call(uint8_t* frame, void* state, uint32_t call) {
     RunState& st = *static_cast<RunState*>(state);
     const LightCall& c = st.program->light_calls[call];
     RunState& light = *st.lights[c.light];
+    light.caller_frame = frame;
     c.fn(frame + st.program->lights[c.light].base, &light, c.site);
     take_light_messages(st, light);
 }

@@ -3,11 +3,18 @@
 // known only at run time, random() counters that start afresh with each light run.
 #pragma once
 
+#include "jit/interp/group_hooks.h"
+
 #include <cstdint>
+#include <memory>
 
 namespace sljit::jit {
 
 struct RunState;
+
+// What a light's surface(), displacement() and atmosphere() find: its caller as it is now
+// (the caller's frame is light.caller_frame during the light's run); no lights.
+std::unique_ptr<interp::GroupHooks<float>> caller_view(RunState& caller, const RunState& light);
 
 // Moves a light's errors, loop-limit stop and warnings (each once) to the surface's state.
 void take_light_messages(RunState& surface, RunState& light);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "jit/common/program.h"
+#include "jit/interp/group_hooks.h"
 #include "jit/interp/interpreter.h"
 
 #include <deque>
@@ -34,6 +35,11 @@ struct RunState {
     // owns the options its parameter overrides come from.
     std::vector<std::unique_ptr<RunState>> lights;
     interp::RunOptions owned_options;
+    // A light's message passing (surface() …) reads its caller, whose frame is caller_frame
+    // while the light's code runs.
+    interp::GroupHooks<float>* group = nullptr;
+    std::unique_ptr<interp::GroupHooks<float>> owned_group;
+    const uint8_t* caller_frame = nullptr;
 };
 
 } // namespace sljit::jit

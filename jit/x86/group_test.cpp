@@ -1,0 +1,298 @@
+// Shader groups on the x86 JIT against the float interpreter's run_group, lane by lane and
+// bit for bit: standard surfaces with point, distant, spot and ambient lights, categories,
+// cones, __nondiffuse/__nonspecular, lightsource() and surface() messages, illuminance under
+// varying control flow and at several positions, light caches, every tail length.
+#include "jit/interp/test_util.h"
+#include "jit/x86/test_support.h"
+
+#include <cmath>
+
+namespace sljit::x86 {
+namespace {
+
+using interp::testing::compile_tree_file;
+using testing::compare_batches;
+using testing::kTargets;
+using testing::sorted_lines;
+
+GroupShader tree(const std::string& relative, ParamMap params = {}) {
+    return {compile_tree_file(relative), std::move(params)};
+}
+GroupShader text(const std::string& source, ParamMap params = {}) {
+    return {testing::compile_shader(source), std::move(params)};
+}
+ParamValue num(float x) { return ParamValue(std::vector<float>{x}); }
+ParamValue num(float x, float y, float z) { return ParamValue(std::vector<float>{x, y, z}); }
+
+// Points on a wavy patch in front of the eye, normals tilted every way (not unit length), I
+// from the eye at the origin, Cs varying: every lane of a block differs.
+Batch patch(size_t n) {
+    Batch b(n);
+    auto& P = b.add("P", 3);
+    auto& N = b.add("N", 3);
+    auto& Ng = b.add("Ng", 3);
+    auto& I = b.add("I", 3);
+    auto& Cs = b.add("Cs", 3);
+    auto& Os = b.add("Os", 3);
+    auto& s = b.add("s", 1);
+    auto& t = b.add("t", 1);
+    b.add("E", 3);
+    for (size_t i = 0; i < n; ++i) {
+        const float u = (float(i % 11) + 0.5f) / 11.0f, v = (float(i / 11 % 7) + 0.5f) / 7.0f;
+        const float p[3] = {2 * u - 1, 1 - 2 * v, 2.0f + 0.3f * std::sin(7.0f * u) * std::cos(5.0f * v)};
+        const float nn[3] = {0.6f * std::sin(3.0f * float(i)), 0.5f * std::cos(2.0f * float(i)), -1.5f};
+        for (int c = 0; c < 3; ++c) {
+            P.at(c, i) = I.at(c, i) = p[c];
+            N.at(c, i) = nn[c];
+            Ng.at(c, i) = c == 2 ? -1.0f : 0.0f;
+            Cs.at(c, i) = 0.5f + 0.5f * std::sin(float(i + size_t(c)));
+            Os.at(c, i) = 1;
+        }
+        s.at(0, i) = u;
+        t.at(0, i) = v;
+    }
+    return b;
+}
+
+// Batch sizes: every tail of 8 and 16 lanes, and several blocks.
+std::vector<size_t> sizes() {
+    std::vector<size_t> out;
+    for (size_t n = 1; n <= 17; ++n) out.push_back(n);
+    out.push_back(40);
+    out.push_back(100);
+    return out;
+}
+
+// The interpreter's run_group and target t on copies of `batch`: the differences, the
+// errors of either side that differ, or empty.
+std::string group_differential(const Group& g, Target t, const Batch& batch) {
+    Batch a = batch, b = batch;
+    std::string printed_a, printed_b;
+    interp::RunOptions oa, ob;
+    oa.print_output = &printed_a;
+    ob.print_output = &printed_b;
+    const std::vector<std::string> ea = interp::run_group(g, a, oa);
+    std::vector<std::string> eb;
+    std::unique_ptr<Shader> shader = Shader::compile_group(g, t, eb);
+    if (!shader) return "compile failed: " + (eb.empty() ? std::string() : eb.front());
+    eb = shader->run(b, ob);
+    if (!ea.empty() || !eb.empty()) {
+        if (ea.empty() != eb.empty())
+            return "errors differ: interp " + (ea.empty() ? "none" : ea.front()) + ", jit " +
+                   (eb.empty() ? "none" : eb.front());
+        return "";
+    }
+    std::string d = compare_batches(a, b, 0);
+    if (sorted_lines(printed_a) != sorted_lines(printed_b))
+        d += "printf output differs:\n interp: " + printed_a.substr(0, 300) + "\n jit: " + printed_b.substr(0, 300);
+    return d;
+}
+
+void expect_same(const Group& g, const std::string& what) {
+    for (Target t : kTargets) {
+        if (!cpu_has(t)) continue;
+        for (size_t n : sizes()) {
+            std::string d = group_differential(g, t, patch(n));
+            EXPECT_EQ(d, "") << what << " on " << target_name(t) << ", " << n << " points";
+            if (!d.empty()) return;
+        }
+    }
+}
+
+Group surface_with(GroupShader surface, std::vector<GroupShader> lights) {
+    Group g;
+    g.surface = std::move(surface);
+    g.lights = std::move(lights);
+    return g;
+}
+
+std::vector<std::pair<std::string, std::vector<GroupShader>>> light_sets() {
+    GroupShader point = tree("shadeops/shaders/pointlight.sl", {{"from", num(0.5f, 1.0f, -1.0f)}});
+    GroupShader distant = tree("shadeops/shaders/distantlight.sl", {{"to", num(0.2f, -0.3f, 1.0f)}});
+    GroupShader spot = tree("shadeops/shaders/spotlight.sl",
+                            {{"from", num(0.0f, 0.0f, -1.0f)}, {"to", num(0.1f, 0.0f, 2.0f)},
+                             {"coneangle", num(0.35f)}, {"conedeltaangle", num(0.1f)}});
+    GroupShader ambient = tree("shadeops/shaders/ambientlight.sl", {{"intensity", num(0.3f)}});
+    GroupShader dim = tree("shadeops/shaders/pointlight.sl", {{"from", num(-2, 0.5f, 1)}, {"intensity", num(3)}});
+    return {{"point", {point}},
+            {"distant", {distant}},
+            {"spot", {spot}},
+            {"ambient", {ambient}},
+            {"all", {point, ambient, distant, spot, dim, ambient}}};
+}
+
+TEST(X86Group, StandardSurfacesWithStandardLights) {
+    for (const char* surface : {"matte", "plastic", "metal"})
+        for (const auto& [name, lights] : light_sets())
+            expect_same(surface_with(tree(std::string("shadeops/shaders/") + surface + ".sl"), lights),
+                        std::string(surface) + " with " + name);
+}
+
+TEST(X86Group, RaceWorkloadWithThreePointLights) {
+    std::vector<GroupShader> lights;
+    for (const ParamValue& from : {num(1, 2, -3), num(-2, 1, 0), num(0, -3, 2)})
+        lights.push_back(tree("shadeops/shaders/pointlight.sl", {{"from", from}}));
+    expect_same(surface_with(tree("bench/shaders/race/lambert_phong.sl"), lights), "lambert_phong");
+}
+
+// Ci = (lights visited by illuminance(a, P), by illuminance(b, P)) + ambient().
+const char* kCounter = R"(
+    surface counter(string a = ""; string b = "") {
+        float na = 0, nb = 0;
+        illuminance(a, P) { na += 1; }
+        illuminance(b, P) { nb += 1; }
+        Ci = color(na, nb, 0) + ambient();
+    })";
+
+TEST(X86Group, Categories) {
+    auto light = [](const char* categories) {
+        return tree("tests/shaders/lights/categorylight.sl", {{"__category", categories}});
+    };
+    GroupShader computed = text(R"(
+        light computed(string __category = concat("sp", "e")) { illuminate(point(0)) { Cl = 1; } })");
+    for (const char* selector : {"", "key", "-key", "fill,rim", "rim", "key,-rim", "back", "spe", "-spe"}) {
+        // Constant selectors are decided when compiling; a parameter the override binds is
+        // only known at run time (unless the link step folds it).
+        for (bool constant : {true, false}) {
+            Group g;
+            if (constant) {
+                std::string source = kCounter;
+                source.replace(source.find("illuminance(a"), 13, std::string("illuminance(\"") + selector + "\"");
+                g.surface = text(source);
+            } else {
+                g.surface = text(kCounter, {{"a", selector}});
+            }
+            g.lights = {light("key"), light("fill"), computed, light("key, rim"), light("")};
+            expect_same(g, std::string("selector '") + selector + (constant ? "' (constant)" : "'"));
+        }
+    }
+}
+
+TEST(X86Group, LightsOfTheTestTree) {
+    GroupShader plastic = tree("shadeops/shaders/plastic.sl");
+    expect_same(surface_with(plastic, {tree("tests/shaders/lights/halfdiffuse.sl")}), "halfdiffuse");
+    for (float flag : {0.0f, 1.0f}) {
+        expect_same(surface_with(plastic, {tree("tests/shaders/lights/nonspecular.sl", {{"__nonspecular", num(flag)}})}),
+                    "nonspecular");
+        expect_same(surface_with(plastic, {tree("tests/shaders/classic/skylight.sl", {{"__nondiffuse", num(flag)}})}),
+                    "skylight (solar())");
+    }
+    expect_same(surface_with(plastic, {tree("tests/shaders/lights/conesolar.sl", {{"angle", num(0.3f)}})}),
+                "conesolar");
+    expect_same(surface_with(plastic, {tree("tests/shaders/lights/omnisolar.sl")}), "omnisolar");
+    // lightsource() outputs of the lights, and the lights' surface("Kd") of this surface.
+    expect_same(surface_with(tree("tests/shaders/lights/messagesurface.sl", {{"Kd", num(0.4f)}}),
+                             {tree("tests/shaders/lights/surfacereader.sl", {{"from", num(0, 1, 0)}}),
+                              tree("shadeops/shaders/pointlight.sl"),
+                              tree("tests/shaders/lights/surfacereader.sl", {{"from", num(1, -1, 3)}})}),
+                "messagesurface with surfacereader lights");
+}
+
+// illuminance under a varying if, twice at the same position (the second run is cached)
+// and at other positions, with and without cones, a computed cone angle.
+TEST(X86Group, LoopsAtSeveralPositions) {
+    GroupShader surface = text(R"(
+        surface loops(float angle = 1.2) {
+            normal Nf = faceforward(normalize(N), I);
+            color a = 0, b = 0, c = 0;
+            if (s > 0.3) {
+                illuminance(P, Nf, PI / 2) { a += Cl * (normalize(L) . Nf); }
+            }
+            illuminance(P) { b += Cl * length(L); }
+            illuminance(P + 0.5 * Nf, Nf, PI / 3) { b += 0.5 * Cl; }
+            if (t < 0.6) {
+                illuminance(P - 0.25 * Nf, -Nf, angle * s) { c += Cl; }
+            }
+            illuminance(P) { c += 0.25 * Cl; }
+            Ci = a + b + c;
+        })");
+    for (const auto& [name, lights] : light_sets()) expect_same(surface_with(surface, lights), "loops with " + name);
+}
+
+// lightsource() of every kind of parameter: numbers, colours, strings, arrays, a varying
+// output, a missing parameter and one of another type (both leave the variable alone).
+TEST(X86Group, LightsourceMessages) {
+    GroupShader light = text(R"(
+        light messenger(float f = 2; color c = color(1, 2, 3); string name = "key";
+                        float arr[2] = {4, 5}; output varying float d = 0) {
+            illuminate(point(0, 0, 1)) { d = length(L); Cl = 1; }
+        })");
+    GroupShader other = text(R"(
+        light other(float f = 7; string name = "fill") { illuminate(point(1, 1, 1)) { Cl = 0.5; } })");
+    GroupShader surface = text(R"(
+        surface messages() {
+            float f = -1, d = -1, wrong = -1, got = 0, arr[2] = {0, 0};
+            uniform float uf = -1;
+            color c = 0;
+            string nm = "";
+            illuminance(P) {
+                got += lightsource("f", f) + 10 * lightsource("d", d) + 100 * lightsource("c", c) +
+                       1000 * lightsource("missing", wrong) + 10000 * lightsource("c", wrong);
+                lightsource("name", nm);
+                lightsource("f", uf);
+                lightsource("arr", arr);
+                if (nm == "key") c += Cl;
+            }
+            Ci = color(f + d + uf, got, wrong) + c + arr[1];
+        })");
+    expect_same(surface_with(surface, {light, other, light}), "lightsource");
+}
+
+// A light's own parameters computed per point (inlined initializers), random() (a fresh
+// count each run), loops, printf (the cache: one run per position), overrides.
+TEST(X86Group, LightsThatDoMore) {
+    GroupShader varying_param = text(R"(
+        light perpoint(varying float k = xcomp(Ps) * 2) { illuminate(point(0, 0, 0)) { Cl = k; } })");
+    GroupShader random_light = text(R"(
+        light flicker() { illuminate(point(0, 1, 0)) { Cl = random(); } })");
+    GroupShader looping = text(R"(
+        light looping(float n = 3) {
+            illuminate(point(1, 0, 0)) { float i; Cl = 0; for (i = 0; i < n; i += 1) Cl += 0.1 * i; }
+        })",
+                               {{"n", num(5)}});
+    GroupShader printing = text(R"(
+        light noisy() { printf("ran at %f\n", xcomp(Ps)); illuminate(point(0)) { Cl = 1; } })");
+    GroupShader surface = text(R"(
+        surface twice() {
+            color a = 0;
+            illuminance(P) { a += Cl; }
+            illuminance(P) { a += Cl; }
+            illuminance(P + N) { a += 2 * Cl; }
+            Ci = a;
+        })");
+    expect_same(surface_with(surface, {varying_param, random_light, looping, printing}), "lights that do more");
+    expect_same(surface_with(tree("shadeops/shaders/plastic.sl"), {printing, varying_param}), "plastic, noisy");
+}
+
+TEST(X86Group, OnlyAmbientLightsAndNoLights) {
+    GroupShader ambient = tree("shadeops/shaders/ambientlight.sl", {{"lightcolor", num(0.5f, 0.25f, 1)}});
+    expect_same(surface_with(tree("shadeops/shaders/matte.sl"), {ambient, ambient}), "matte, ambient only");
+    expect_same(surface_with(text(kCounter), {}), "counter without lights");
+    expect_same(surface_with(tree("shadeops/shaders/plastic.sl", {{"Kd", num(0.25f)}}), {}), "plastic, no lights");
+}
+
+TEST(X86Group, OtherMembersAreNotSupportedYet) {
+    Group g = surface_with(tree("shadeops/shaders/plastic.sl"), {tree("shadeops/shaders/pointlight.sl")});
+    g.atmosphere = tree("shadeops/shaders/fog.sl");
+    std::vector<std::string> errors;
+    EXPECT_EQ(Shader::compile_group(g, Target::Avx2, errors), nullptr);
+    ASSERT_FALSE(errors.empty());
+    EXPECT_NE(errors[0].find("not yet displacement or atmosphere"), std::string::npos) << errors[0];
+}
+
+TEST(X86Group, GroupRunsTakeNoRunOptionParams) {
+    if (!cpu_has(Target::Avx2)) GTEST_SKIP();
+    Group g = surface_with(tree("shadeops/shaders/plastic.sl"), {tree("shadeops/shaders/pointlight.sl")});
+    std::vector<std::string> errors;
+    auto shader = Shader::compile_group(g, Target::Avx2, errors);
+    ASSERT_NE(shader, nullptr) << errors[0];
+    Batch b = patch(4);
+    interp::RunOptions opts;
+    opts.params["Kd"] = num(1);
+    errors = shader->run(b, opts);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_NE(errors[0].find("from the group"), std::string::npos) << errors[0];
+}
+
+} // namespace
+} // namespace sljit::x86
