@@ -32,15 +32,14 @@ HWY_INLINE VF unit_from_hash(VU h) {
 // 24 significant bits), and r is converted as an unsigned value. From 2^56 on r is 0, which
 // is also what the reference's clamp to ±2^62 gives.
 HWY_INLINE VU wrap32_of_integral(VF f) {
-    const DI di;
     const DU du;
-    VU small = hn::BitCast(du, hn::ConvertTo(di, f));
+    VU small = hn::BitCast(du, convert_in_range(f)); // kept only where |f| < 2^31
     const MF in_range = hn::Abs(f) < splat(0x1p31f);
     if (hn::AllTrue(DF(), in_range)) return small; // the usual case: skip the wide path
     VF r = f - hn::Floor(f * splat(0x1p-32f)) * splat(0x1p32f);
     MF high_bit = r >= splat(0x1p31f);
     VF low31 = hn::IfThenElse(high_bit, r - splat(0x1p31f), r);
-    VU wide = hn::BitCast(du, hn::ConvertTo(di, low31));
+    VU wide = hn::BitCast(du, convert_in_range(low31));
     wide = hn::Or(wide, hn::IfThenElseZero(to_u32_mask(high_bit), splat_u32(0x80000000u)));
     return hn::IfThenElse(to_u32_mask(in_range), small, wide);
 }

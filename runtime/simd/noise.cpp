@@ -61,8 +61,8 @@ HWY_INLINE void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
     MF fast = hn::AndNot(wide, periodic);
     VF pf = hn::IfThenElse(fast, period, splat(1.0f));
     VF cf = hn::IfThenElseZero(fast, l.floor);
-    VI pi = hn::ConvertTo(di, pf), ci = hn::ConvertTo(di, cf);
-    VI q = hn::ConvertTo(di, hn::Floor(cf / pf));
+    VI pi = convert_in_range(pf), ci = convert_in_range(cf); // below 2^24 on every lane
+    VI q = convert_in_range(hn::Floor(cf / pf));
     VI r = ci - q * pi;
     r = hn::IfThenElse(r < hn::Zero(di), r + pi, r);
     r = hn::IfThenElse(pi > r, r, r - pi);

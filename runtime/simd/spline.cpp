@@ -76,7 +76,7 @@ void spline_kernel(const float* in, float* out, uint32_t count) {
     const DI di;
     const int nsegs = int((count - 4) / uint32_t(b.step) + 1);
     VF x = clamp(load_arg(in, 0), hn::Zero(DF()), splat(1.0f)) * splat(float(nsegs));
-    VI seg = hn::Min(hn::ConvertTo(di, hn::Floor(x)), hn::Set(di, nsegs - 1));
+    VI seg = hn::Min(convert_in_range(hn::Floor(x)), hn::Set(di, nsegs - 1)); // x in [0, nsegs]
     VF t = x - hn::ConvertTo(DF(), seg);
     // Knot j of component c of lane i sits at ((seg·step + j)·Comps + c)·W + i past the value.
     // With few segments, loading every segment's knots and selecting by seg beats gathers

@@ -57,6 +57,19 @@ inline VF clamp(VF x, VF lo, VF hi) {
     return min_nan_to_b(max_nan_to_b(x, lo), hi);
 }
 
+// float → int32 (truncating) for lanes known to be within the int32 range; other lanes get
+// an unspecified value. hn::ConvertTo also saturates those, which costs x86 four more
+// instructions (cvttps2dq gives 0x80000000 there); NEON's conversion saturates by itself.
+HWY_INLINE VI convert_in_range(VF v) {
+#if HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
+    return VI{_mm256_cvttps_epi32(v.raw)};
+#elif HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    return VI{_mm512_cvttps_epi32(v.raw)};
+#else
+    return hn::ConvertTo(DI(), v);
+#endif
+}
+
 // Masks of unsigned comparisons used on float lanes and back.
 inline MF to_float_mask(MU m) {
     return hn::RebindMask(DF(), m);
