@@ -73,7 +73,7 @@ ValueId Builder::append(Inst inst) {
     return r;
 }
 
-ValueId Builder::emit(Opcode op, Type type, std::vector<ValueId> ops, int32_t imm) {
+ValueId Builder::emit(Opcode op, Type type, OperandList ops, int32_t imm) {
     Inst i;
     i.op = op;
     i.type = type;
@@ -299,7 +299,7 @@ ValueId Builder::op(Opcode o, std::initializer_list<ValueId> operands, int32_t i
         break;
     }
     t.varying = v;
-    return emit(o, t, std::vector<ValueId>(ops.begin(), ops.end()), imm);
+    return emit(o, t, OperandList(ops.begin(), ops.end()), imm);
 }
 
 ValueId Builder::dot(ValueId a, ValueId b) { return op(Opcode::Dot, {a, b}); }

@@ -183,7 +183,7 @@ public:
 private:
     struct Frame;
 
-    ValueId emit(Opcode op, Type type, std::vector<ValueId> ops, int32_t imm = 0);
+    ValueId emit(Opcode op, Type type, OperandList ops, int32_t imm = 0);
     ValueId emit_arith(Opcode op, ValueId a, ValueId b);
     bool any_varying(std::span<const ValueId> ops) const;
     Region& region();

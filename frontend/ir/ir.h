@@ -2,6 +2,8 @@
 // The text form and the meaning of every opcode are in frontend/ir/IR.md.
 #pragma once
 
+#include "frontend/ir/small_vector.h"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -174,6 +176,10 @@ struct SlotArg {
     bool out = false;
 };
 
+// Operands and constant components, inline up to the common sizes (no allocation).
+using OperandList = SmallVector<ValueId, 4>;
+using ConstComponents = SmallVector<float, 3>; // f32 and v3 inline; m44 on the heap
+
 struct Inst {
     Opcode op = Opcode::Const;
     Type type;                      // result type; void when the instruction defines no value
@@ -183,8 +189,8 @@ struct Inst {
                                     // (break/continue), truth of a `const u.b`,
                                     // kCallVarying of a call
     ValueId mask = kNoValue;        // `mask %m` of a store, call or lighting region
-    std::vector<ValueId> ops;       // value operands, in text order
-    std::vector<float> fimm;        // const f32/v3/m44 components (1, 3 or 16)
+    OperandList ops;                // value operands, in text order
+    ConstComponents fimm;           // const f32/v3/m44 components (1, 3 or 16)
     std::string name;               // const str text, or call callee (without '@')
     std::vector<SlotArg> slot_args; // calls only
     std::vector<Region> regions;    // If: then, else (empty: no else); Loop: cond, body,

@@ -53,7 +53,7 @@ std::string slot_ref(const Function& fn, SlotId s) {
     return "$" + fn.slots[s].name;
 }
 
-std::string value_list(const std::vector<ValueId>& ops) {
+std::string value_list(const OperandList& ops) {
     std::string s;
     for (size_t i = 0; i < ops.size(); ++i) {
         if (i) s += ", ";

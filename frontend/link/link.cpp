@@ -51,7 +51,7 @@ std::optional<Folded> constant_default(const Slot& s) {
     if (insts.size() != 2 || insts[0].op != Opcode::Const || insts[1].op != Opcode::Store ||
         insts[1].ops.size() != 1 || insts[1].ops[0] != insts[0].result)
         return std::nullopt;
-    return Folded{s.type, insts[0].fimm, insts[0].name};
+    return Folded{s.type, {insts[0].fimm.begin(), insts[0].fimm.end()}, insts[0].name};
 }
 
 class Linker {

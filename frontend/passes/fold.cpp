@@ -16,7 +16,7 @@ namespace {
 struct Def {
     Opcode op = Opcode::Const;
     int32_t imm = 0;
-    std::vector<ValueId> ops;
+    OperandList ops;
 };
 
 class Folder {
@@ -140,7 +140,7 @@ private:
 
     // Identities that hold for every input, including -0, inf and NaN.
     void identity(Inst& i) {
-        const std::vector<ValueId>& o = i.ops;
+        const OperandList& o = i.ops;
         switch (i.op) {
         case Opcode::FMul:
             if (is_value(o[1], 1.0f)) return replace(i, o[0]);

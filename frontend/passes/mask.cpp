@@ -57,7 +57,7 @@ public:
 private:
     // ----- emission helpers
 
-    ValueId emit(Region& out, Opcode op, Type t, std::vector<ValueId> ops) {
+    ValueId emit(Region& out, Opcode op, Type t, OperandList ops) {
         Inst i;
         i.op = op;
         i.type = t;
@@ -67,7 +67,7 @@ private:
         return out.insts.back().result;
     }
     ValueId mask_op(Region& out, Opcode op, ValueId a, ValueId b = kNoValue) {
-        std::vector<ValueId> ops{a};
+        OperandList ops{a};
         if (b != kNoValue) ops.push_back(b);
         return emit(out, op, varying(Kind::B), std::move(ops));
     }

@@ -65,7 +65,7 @@ Inst make_const(ValueId result, Type type, std::vector<float> components) {
     i.op = Opcode::Const;
     i.type = type.with_varying(false);
     i.result = result;
-    i.fimm = std::move(components);
+    i.fimm.assign(components.begin(), components.end());
     return i;
 }
 
