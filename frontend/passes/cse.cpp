@@ -5,7 +5,7 @@
 #include "frontend/passes/util.h"
 
 #include <cstring>
-#include <unordered_map>
+#include <map>
 
 namespace sljit::passes {
 
@@ -15,7 +15,15 @@ namespace {
 
 class Cse {
 public:
-    explicit Cse(Function& fn) : fn_(fn), repl_(fn.next_value, kNoValue) {}
+    explicit Cse(Function& fn) : fn_(fn), repl_(fn.next_value, kNoValue) {
+        // Each instruction enters the table at most once: twice that many places keep
+        // probes short and the table never grows.
+        size_t n = 0;
+        walk(fn, [&n](const Inst&) { ++n; });
+        size_t places = 16;
+        while (places < 2 * n) places *= 2;
+        visible_.assign(places, Visible{});
+    }
 
     bool run() {
         for (Slot& s : fn_.slots) region(s.init);
@@ -58,21 +66,18 @@ private:
         load_log_.push_back({k, v});
     }
 
+    // The keys of one slot are contiguous in the ordered map: [s << 32, (s + 1) << 32).
     void invalidate(SlotId s) {
-        for (auto it = loads_.begin(); it != loads_.end();) {
-            if ((it->first >> 32) == s) {
-                it = loads_.erase(it);
-            } else {
-                ++it;
-            }
-        }
+        uint64_t first = static_cast<uint64_t>(s) << 32;
+        loads_.erase(loads_.lower_bound(first), loads_.lower_bound(first + (1ull << 32)));
     }
 
     void invalidate_written(const Inst& i) {
-        std::vector<bool> w(fn_.slots.size(), false);
-        mark_written(fn_, i, w);
-        for (size_t s = 0; s < w.size(); ++s)
-            if (w[s]) invalidate(static_cast<SlotId>(s));
+        if (loads_.empty()) return;
+        written_.assign(fn_.slots.size(), false);
+        mark_written(fn_, i, written_);
+        for (size_t s = 0; s < written_.size(); ++s)
+            if (written_[s]) invalidate(static_cast<SlotId>(s));
     }
 
     void merge(Inst& i, ValueId with) {
@@ -81,7 +86,7 @@ private:
     }
 
     void region(Region& r) {
-        size_t expr_mark = expr_log_.size(), load_mark = load_log_.size();
+        size_t expr_mark = placed_.size(), load_mark = load_log_.size();
         for (Inst& i : r.insts) {
             for (ValueId& v : i.ops) v = resolve(v);
             if (i.mask != kNoValue) i.mask = resolve(i.mask);
@@ -118,26 +123,21 @@ private:
             }
             if (!i.has_result() || !i.info().pure) continue;
             uint64_t h = expr_hash(i);
-            const Inst* same = nullptr;
-            for (auto [it, end] = exprs_.equal_range(h); it != end && !same; ++it)
-                if (same_expr(*it->second, i)) same = it->second;
-            if (same) {
-                merge(i, same->result);
+            size_t at = h & (visible_.size() - 1);
+            for (; visible_[at].inst; at = (at + 1) & (visible_.size() - 1))
+                if (visible_[at].hash == h && same_expr(*visible_[at].inst, i)) break;
+            if (visible_[at].inst) {
+                merge(i, visible_[at].inst->result);
             } else {
-                exprs_.emplace(h, &i);
-                expr_log_.push_back({h, &i});
+                visible_[at] = {h, &i};
+                placed_.push_back(at);
             }
         }
-        // Leaving the region: what it defined is no longer visible.
-        for (size_t n = expr_log_.size(); n > expr_mark; --n) {
-            auto [it, end] = exprs_.equal_range(expr_log_[n - 1].first);
-            for (; it != end; ++it)
-                if (it->second == expr_log_[n - 1].second) {
-                    exprs_.erase(it);
-                    break;
-                }
-        }
-        expr_log_.resize(expr_mark);
+        // Leaving the region: what it defined is no longer visible. Entries leave in the
+        // reverse of the order they came, which restores the linear-probing table exactly
+        // (no later entry can have probed past a place that was empty when it came).
+        for (size_t n = placed_.size(); n > expr_mark; --n) visible_[placed_[n - 1]] = Visible{};
+        placed_.resize(expr_mark);
         for (size_t n = load_log_.size(); n > load_mark; --n) {
             auto it = loads_.find(load_log_[n - 1].first);
             if (it != loads_.end() && it->second == load_log_[n - 1].second) loads_.erase(it);
@@ -147,12 +147,18 @@ private:
 
     Function& fn_;
     std::vector<ValueId> repl_;
-    // Instructions do not move while cse runs (it only rewrites operands), so the
-    // representatives can be pointers.
-    std::unordered_multimap<uint64_t, const Inst*> exprs_;
-    std::vector<std::pair<uint64_t, const Inst*>> expr_log_;
-    std::unordered_map<uint64_t, ValueId> loads_; // (slot, index + 1) -> value
+    // The pure instructions visible here, by expr_hash, in an open-addressing table with
+    // linear probing. Instructions do not move while cse runs (it only rewrites operands),
+    // so the representatives can be pointers.
+    struct Visible {
+        uint64_t hash = 0;
+        const Inst* inst = nullptr; // null: an empty place
+    };
+    std::vector<Visible> visible_;
+    std::vector<size_t> placed_; // the places taken, in order
+    std::map<uint64_t, ValueId> loads_; // (slot, index + 1) -> value
     std::vector<std::pair<uint64_t, ValueId>> load_log_;
+    std::vector<bool> written_; // invalidate_written's scratch, kept to avoid reallocating
     bool changed_ = false;
 };
 
