@@ -18,27 +18,33 @@ namespace sljit {
 
 namespace {
 
-// The prelude is always the first file of a compilation, so its tokens (lexed once per
-// process) carry the right file index.
+// The prelude is always the first file of a compilation, so its AST (built once per
+// process) carries the right file index.
 constexpr uint32_t kPreludeFile = 1;
 
-const std::vector<Token>& prelude_tokens() {
-    static const std::vector<Token> tokens = [] {
+// The prelude lexed, parsed and checked once per process; every compilation then reads it
+// (never writes it), so threads share it. Its diagnostics are replayed into each
+// compilation that would have met them: errors mean a broken build of the library.
+struct SharedPrelude {
+    Program program;
+    std::vector<Diagnostic> errors;
+
+    SharedPrelude() {
         SourceManager sources;
         Diagnostics diags(sources);
         uint32_t file = sources.add("prelude.sl", prelude_source());
-        std::vector<Token> t = lex(prelude_source(), file, nullptr, diags);
-        return diags.has_errors() || file != kPreludeFile ? std::vector<Token>{} : t;
-    }();
-    return tokens;
-}
-
-void parse_prelude(Compilation& c) {
-    if (prelude_tokens().empty()) {
-        c.diags.error(SourceLoc{kPreludeFile, 0, 0}, "internal compiler error: the prelude does not lex");
-        return;
+        std::vector<Token> tokens = lex(prelude_source(), file, nullptr, diags);
+        if (file != kPreludeFile) diags.error(SourceLoc{file, 0, 0}, "the prelude is not file 1");
+        if (!diags.has_errors()) program.prelude = parse(tokens, diags);
+        if (!diags.has_errors()) check_prelude(program, diags);
+        for (const Diagnostic& d : diags.all())
+            if (d.severity == Severity::Error) errors.push_back(d);
     }
-    c.program.prelude = parse(prelude_tokens(), c.diags);
+};
+
+SharedPrelude& shared_prelude() {
+    static SharedPrelude prelude; // initialised once, thread-safe (C++11 statics)
+    return prelude;
 }
 
 } // namespace
@@ -55,10 +61,12 @@ std::unique_ptr<Compilation> compile_source(const std::string& name, std::string
     };
     std::vector<Token> tokens = lex(pp.text, file, map, c->diags);
     c->program.unit = parse(tokens, c->diags);
-    parse_prelude(*c);
-    if (c->diags.too_many()) return c;
+    SharedPrelude& prelude = shared_prelude();
+    for (const Diagnostic& d : prelude.errors)
+        c->diags.error(d.loc, "internal compiler error: in the prelude: " + d.message);
+    if (c->diags.too_many() || !prelude.errors.empty()) return c;
 
-    check(c->program, c->diags);
+    check(c->program, c->diags, prelude.program);
     if (!c->ok() || !options.lower) return c;
 
     for (const FunctionDecl* shader : c->program.shaders) {

@@ -397,9 +397,34 @@ void Checker::check_lighting(Stmt& s, Scope& scope) {
     else --light_block_depth_;
 }
 
+void Checker::check_pending_prelude() {
+    // Index loop: a nested function's registration appends to user_functions.
+    for (size_t k = 0; k < program_.user_functions.size() && !diags_.too_many(); ++k)
+        check_prelude_function(*program_.user_functions[k]);
+}
+
+void Checker::adopt_prelude(Program& checked) {
+    for (const auto& o : checked.user_functions)
+        if (o->user && !o->user->parent) root_.add_function(o.get());
+}
+
 bool check(Program& program, Diagnostics& diags) {
     Checker checker(program, diags);
     checker.check_unit(program.prelude, true);
+    checker.check_unit(program.unit, false);
+    return !diags.has_errors();
+}
+
+bool check_prelude(Program& prelude, Diagnostics& diags) {
+    Checker checker(prelude, diags);
+    checker.check_unit(prelude.prelude, true);
+    checker.check_pending_prelude();
+    return !diags.has_errors();
+}
+
+bool check(Program& program, Diagnostics& diags, Program& checked_prelude) {
+    Checker checker(program, diags);
+    checker.adopt_prelude(checked_prelude);
     checker.check_unit(program.unit, false);
     return !diags.has_errors();
 }

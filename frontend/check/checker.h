@@ -23,4 +23,11 @@ struct Program {
 // Checks `program.prelude` then `program.unit`. Returns false when there were errors.
 bool check(Program& program, Diagnostics& diags);
 
+// Checks `prelude.prelude` whole, every function as if called (a prelude body does not
+// depend on its caller), so that compilations can share it: check(program, diags, prelude).
+bool check_prelude(Program& prelude, Diagnostics& diags);
+// Checks `program.unit` against a prelude checked by check_prelude, which it only reads
+// (threads may share it); `program.prelude` stays empty.
+bool check(Program& program, Diagnostics& diags, Program& checked_prelude);
+
 } // namespace sljit

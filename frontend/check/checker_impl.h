@@ -18,6 +18,8 @@ class Checker {
 public:
     Checker(Program& program, Diagnostics& diags);
     void check_unit(TranslationUnit& unit, bool is_prelude);
+    void check_pending_prelude();             // what check_unit(prelude) left for calls
+    void adopt_prelude(Program& checked);     // its functions, callable and never re-checked
 
 private:
     // Definitions and statements (checker.cpp)
