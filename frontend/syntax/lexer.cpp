@@ -16,6 +16,7 @@ const char* token_kind_name(TokenKind kind) {
         "(", ")", "{", "}", "[", "]", ",", ";", "?", ":", ".", "^",
         "+", "-", "*", "/", "%", "!",
         "=", "+=", "-=", "*=", "/=",
+        "++", "--", "->",
         "==", "!=", "<", "<=", ">", ">=", "&&", "||",
         "invalid token",
     };
@@ -103,7 +104,9 @@ private:
     void skip_space() {
         while (pos_ < text_.size()) {
             char c = text_[pos_];
-            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
+            // 0x1a: the DOS end-of-file mark some old shader files still end with.
+            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' ||
+                c == '\x1a') {
                 advance();
             } else if (c == '/' && peek(1) == '/') {
                 // The preprocessor removes comments; plain text given to lex() may keep them.
@@ -253,8 +256,13 @@ private:
         case '.': return one(TokenKind::Dot);
         case '^': return one(TokenKind::Caret);
         case '%': return one(TokenKind::Percent);
-        case '+': return n == '=' ? two(TokenKind::PlusAssign) : one(TokenKind::Plus);
-        case '-': return n == '=' ? two(TokenKind::MinusAssign) : one(TokenKind::Minus);
+        case '+':
+            if (n == '+') return two(TokenKind::PlusPlus);
+            return n == '=' ? two(TokenKind::PlusAssign) : one(TokenKind::Plus);
+        case '-':
+            if (n == '-') return two(TokenKind::MinusMinus);
+            if (n == '>') return two(TokenKind::Arrow);
+            return n == '=' ? two(TokenKind::MinusAssign) : one(TokenKind::Minus);
         case '*': return n == '=' ? two(TokenKind::StarAssign) : one(TokenKind::Star);
         case '/': return n == '=' ? two(TokenKind::SlashAssign) : one(TokenKind::Slash);
         case '=': return n == '=' ? two(TokenKind::Eq) : one(TokenKind::Assign);

@@ -142,6 +142,8 @@ int32_t Parser::parse_array_suffix(bool allow_unsized) {
             error_here("array length must be a positive integer");
         else length = static_cast<int32_t>(n);
         next();
+    } else if (!allow_unsized && at(TokenKind::RBracket)) {
+        error_here("resizable arrays (x[], PRMan 13) are not supported here: give the length");
     } else if (!allow_unsized) {
         error_here("array length must be a constant");
     }
@@ -254,6 +256,14 @@ TranslationUnit Parser::parse_unit() {
                 error_here("only shaders and functions can be defined at file scope");
                 skip_definition();
             }
+        } else if (at(TokenKind::Identifier) && peek().text == "class" &&
+                   peek(1).kind == TokenKind::Identifier) {
+            error_here("RSL 2 class shaders (PRMan 13.5 and later) are not supported");
+            skip_foreign_definition();
+        } else if (at(TokenKind::Semicolon)) {
+            // `};` after a function body: C compilers and the SL compilers let it pass.
+            diags_.warning(peek().loc, "extra ';' at file scope");
+            next();
         } else if (at(TokenKind::Identifier) && peek(1).kind == TokenKind::LParen) {
             // RI Spec: the return type of a function definition is optional (void).
             unit.definitions.push_back(parse_function(ShaderKind::None, nullptr));
@@ -317,6 +327,22 @@ void Parser::skip_to_block_end() {
 }
 
 // Recovery inside a block: skip past the next ';', or stop before a '}' or a statement start.
+// Skips `name (…) {…}` whole, for a definition in a dialect we do not compile.
+void Parser::skip_foreign_definition() {
+    while (!at(TokenKind::End) && !at(TokenKind::LParen) && !at(TokenKind::LBrace)) next();
+    for (TokenKind open : {TokenKind::LParen, TokenKind::LBrace}) {
+        if (!at(open)) continue;
+        TokenKind close = open == TokenKind::LParen ? TokenKind::RParen : TokenKind::RBrace;
+        int depth = 0;
+        while (!at(TokenKind::End)) {
+            if (at(open)) ++depth;
+            bool closing = at(close);
+            next();
+            if (closing && --depth == 0) break;
+        }
+    }
+}
+
 void Parser::sync_statement() {
     while (!at(TokenKind::End)) {
         if (accept(TokenKind::Semicolon)) return;
@@ -410,8 +436,10 @@ StmtPtr Parser::parse_statement_inner() {
     if (at(TokenKind::Identifier) && peek().text == "gather" && peek(1).kind == TokenKind::LParen)
         return parse_gather();
     if (at_decl_start()) return parse_declaration();
+    if (at(TokenKind::Identifier) && peek(1).kind == TokenKind::Identifier)
+        return parse_unknown_type_declaration();
     auto s = std::make_unique<Stmt>(StmtKind::Expr, loc);
-    s->expr = parse_expr();
+    s->expr = discard_postfix_value(parse_expr());
     if (!expect(TokenKind::Semicolon, "';'")) sync_statement();
     return s;
 }
@@ -435,18 +463,48 @@ StmtPtr Parser::parse_gather() {
     return s;
 }
 
+// `for (float i = 0; …)`, a declaration as the initializer (C99, and the later compilers),
+// becomes `{ float i = 0; for (; …) … }` so that i is scoped to the loop.
 StmtPtr Parser::parse_for() {
     auto s = std::make_unique<Stmt>(StmtKind::For, peek().loc);
     next();
     expect(TokenKind::LParen, "'('");
-    if (!at(TokenKind::Semicolon)) s->init = parse_expr();
-    expect(TokenKind::Semicolon, "';'");
+    StmtPtr init_decl;
+    if (at_decl_start()) {
+        init_decl = parse_declaration();
+        if (init_decl->kind != StmtKind::Decl)
+            error_at(init_decl->loc, "a function cannot be defined in a for loop");
+    } else {
+        if (!at(TokenKind::Semicolon)) s->init = parse_expr();
+        expect(TokenKind::Semicolon, "';'");
+    }
     if (!at(TokenKind::Semicolon)) s->cond = parse_expr();
     else error_here("a for loop needs a condition");
     expect(TokenKind::Semicolon, "';'");
-    if (!at(TokenKind::RParen)) s->step = parse_expr();
+    if (!at(TokenKind::RParen)) s->step = discard_postfix_value(parse_expr());
     expect(TokenKind::RParen, "')'");
     s->body.push_back(parse_body_statement());
+    if (!init_decl) return s;
+    auto block = std::make_unique<Stmt>(StmtKind::Block, s->loc);
+    block->body.push_back(std::move(init_decl));
+    block->body.push_back(std::move(s));
+    return block;
+}
+
+// `filterregion fr;`, `shader lights[];`, `stdrsl_Fresnel f;`: a type SL does not have.
+// The variables are declared with the error type, so their uses do not cascade.
+StmtPtr Parser::parse_unknown_type_declaration() {
+    const std::string& name = peek().text;
+    bool rsl2 = name == "filterregion" || name == "shader" || name == "bsdf" ||
+                name == "vstruct" || name.rfind("stdrsl_", 0) == 0;
+    error_here("unknown type \"" + name + "\"" +
+               (rsl2 ? " (RSL 2, PRMan 13.5 and later: not supported)" : ""));
+    TypeSpec spec;
+    spec.loc = peek().loc;
+    next();
+    auto s = std::make_unique<Stmt>(StmtKind::Decl, spec.loc);
+    parse_declarators(spec, false, s->decls);
+    if (!expect(TokenKind::Semicolon, "';'")) sync_statement();
     return s;
 }
 

@@ -97,8 +97,55 @@ ExprPtr Parser::parse_binary(int min_precedence) {
     }
 }
 
+// The postfix marker on the value of `x++`: (x += 1) - 1, the old value.
+constexpr const char* kPostfixValue = "postfix";
+
+// ++x and x++ (3Delight, PRMan 13 and later accept them) become x += 1; x++ used as a value
+// becomes (x += 1) - 1. A statement or for step drops that value (discard_postfix_value), so
+// the common `i++;` is exactly `i += 1;`.
+ExprPtr Parser::make_increment(ExprPtr target, TokenKind op, SourceLoc loc, bool postfix) {
+    if (target->kind != ExprKind::Ident && target->kind != ExprKind::Index) {
+        error_at(loc, std::string("the operand of '") + token_kind_name(op) +
+                          "' must be a variable or array element");
+        return target;
+    }
+    bool up = op == TokenKind::PlusPlus;
+    auto one = [loc] {
+        auto n = std::make_unique<Expr>(ExprKind::Number, loc);
+        n->number = 1;
+        return n;
+    };
+    auto assign = std::make_unique<Expr>(ExprKind::Assign, loc);
+    assign->op = up ? TokenKind::PlusAssign : TokenKind::MinusAssign;
+    assign->args.push_back(std::move(target));
+    assign->args.push_back(one());
+    if (!postfix) return assign;
+    auto old_value = std::make_unique<Expr>(ExprKind::Binary, loc);
+    old_value->op = up ? TokenKind::Minus : TokenKind::Plus;
+    old_value->name = kPostfixValue;
+    old_value->args.push_back(std::move(assign));
+    old_value->args.push_back(one());
+    return old_value;
+}
+
+ExprPtr Parser::discard_postfix_value(ExprPtr e) {
+    if (e->kind == ExprKind::Binary && e->name == kPostfixValue) return std::move(e->args[0]);
+    return e;
+}
+
 ExprPtr Parser::parse_unary() {
     SourceLoc loc = peek().loc;
+    if (at(TokenKind::PlusPlus) || at(TokenKind::MinusMinus)) {
+        TokenKind op = peek().kind;
+        next();
+        if (!enter_nesting() || stopped()) {
+            leave_nesting();
+            return error_expr(loc);
+        }
+        ExprPtr operand = parse_unary();
+        leave_nesting();
+        return make_increment(std::move(operand), op, loc, false);
+    }
     if (at(TokenKind::Minus) || at(TokenKind::Bang) || at(TokenKind::Plus)) {
         TokenKind op = peek().kind;
         next();
@@ -146,6 +193,24 @@ ExprPtr Parser::parse_postfix() {
         index->args.push_back(parse_expr());
         expect(TokenKind::RBracket, "']'");
         e = std::move(index);
+    }
+    if (at(TokenKind::PlusPlus) || at(TokenKind::MinusMinus)) {
+        TokenKind op = peek().kind;
+        SourceLoc loc = peek().loc;
+        next();
+        e = make_increment(std::move(e), op, loc, true);
+    }
+    while (at(TokenKind::Arrow) && !stopped()) {
+        // obj->method(…): parsed whole so that one error stands for it.
+        SourceLoc loc = peek().loc;
+        error_here("method calls (->, RSL 2 shader objects) are not supported");
+        next();
+        if (at(TokenKind::Identifier)) {
+            std::string name = peek().text;
+            next();
+            if (at(TokenKind::LParen)) parse_call(name, loc);
+        }
+        e = error_expr(loc);
     }
     return e;
 }

@@ -52,6 +52,7 @@ private:
     std::vector<VarDecl> parse_formals();
     std::unique_ptr<FunctionDecl> parse_function(ShaderKind shader, const TypeSpec* ret);
     void skip_definition();
+    void skip_foreign_definition();
 
     // Statements (parser.cpp)
     StmtPtr parse_block();
@@ -61,6 +62,7 @@ private:
     StmtPtr parse_for();
     StmtPtr parse_gather();
     StmtPtr parse_declaration();
+    StmtPtr parse_unknown_type_declaration();
     void sync_statement();
     void skip_to_block_end();
 
@@ -75,6 +77,8 @@ private:
     ExprPtr parse_cast();
     ExprPtr parse_paren_or_tuple();
     ExprPtr parse_call(std::string name, SourceLoc loc);
+    ExprPtr make_increment(ExprPtr target, TokenKind op, SourceLoc loc, bool postfix);
+    static ExprPtr discard_postfix_value(ExprPtr e);
     ExprPtr error_expr(SourceLoc loc);
 
     const std::vector<Token>& tokens_;

@@ -24,6 +24,8 @@ enum class TokenKind : uint8_t {
     Comma, Semicolon, Question, Colon, Dot, Caret,
     Plus, Minus, Star, Slash, Percent, Bang,
     Assign, PlusAssign, MinusAssign, StarAssign, SlashAssign,
+    PlusPlus, MinusMinus, // ++ --: not RI Spec SL, accepted as later compilers do
+    Arrow,                // ->: RSL 2 method calls, parsed only to report them
     Eq, Ne, Lt, Le, Gt, Ge, AndAnd, OrOr,
     Invalid,
 };
