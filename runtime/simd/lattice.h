@@ -52,7 +52,7 @@ struct Lattice {
 };
 
 HWY_INLINE Lattice lattice_coord(VF x) {
-    x = hn::IfThenElseZero(hn::IsFinite(x), x);
+    x = zero_if_not_finite(x);
     VF f = hn::Floor(x);
     return {wrap32_of_integral(f), x - f, f};
 }

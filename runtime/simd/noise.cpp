@@ -54,7 +54,7 @@ HWY_NOINLINE void periodic_cell_wide_lanes(VF x, VF p, MF wide, VU& lo, VU& hi) 
 // Lanes beyond that (rare: huge periods or coordinates) go through the int64 scalar code.
 HWY_INLINE void periodic_cell(VF x, const Lattice& l, VF p, VU& lo, VU& hi) {
     const DI di;
-    VF period = hn::Floor(hn::IfThenElseZero(hn::IsFinite(p), p));
+    VF period = hn::Floor(zero_if_not_finite(p));
     MF periodic = period >= splat(1.0f);
     MF wide =
         hn::And(periodic, hn::Or(period >= splat(0x1p24f), hn::Abs(l.floor) >= splat(0x1p24f)));

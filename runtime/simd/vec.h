@@ -70,6 +70,12 @@ HWY_INLINE VI convert_in_range(VF v) {
 #endif
 }
 
+// x where it is finite, else 0. x - x is exactly 0 for every finite x and NaN for ±Inf and
+// NaN: a subtract and a compare, where hn::IsFinite takes four integer ops on x86.
+HWY_INLINE VF zero_if_not_finite(VF x) {
+    return hn::IfThenElseZero(x - x == hn::Zero(DF()), x);
+}
+
 // Masks of unsigned comparisons used on float lanes and back.
 inline MF to_float_mask(MU m) {
     return hn::RebindMask(DF(), m);
