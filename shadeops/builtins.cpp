@@ -236,6 +236,14 @@ constexpr BuiltinSpec kBuiltins[] = {
     // ---- color ----------------------------------------------------------------------------
     {"float comp(color, float)", kPure},
     {"void setcomp(output color, float, float)", kPure},
+    // PRMan and 3Delight index points, vectors and normals too; a constant index lowers
+    // to a component access, any other goes through the prelude's x/y/zcomp selection.
+    {"float comp(point, float)", kPrelude},
+    {"float comp(vector, float)", kPrelude},
+    {"float comp(normal, float)", kPrelude},
+    {"void setcomp(output point, float, float)", kPrelude},
+    {"void setcomp(output vector, float, float)", kPrelude},
+    {"void setcomp(output normal, float, float)", kPrelude},
     {"color ctransform(string, color)", kPure},
     {"color ctransform(string, string, color)", kPure},
 

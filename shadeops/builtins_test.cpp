@@ -385,8 +385,9 @@ TEST(Builtins, LightingShadeopsAreInlinedPreludeFunctions) {
     std::set<std::string> prelude;
     for (const auto& [p, flags] : parsed_table())
         if (flags & sljit::kPrelude) prelude.insert(p.name);
-    EXPECT_EQ(prelude,
-              (std::set<std::string>{"ambient", "diffuse", "specular", "specularbrdf", "phong"}));
+    // comp and setcomp: only their point, vector and normal overloads (PRMan's additions).
+    EXPECT_EQ(prelude, (std::set<std::string>{"ambient", "diffuse", "specular", "specularbrdf",
+                                              "phong", "comp", "setcomp"}));
     for (const char* s :
          {"color ambient()", "color diffuse(normal)", "color specular(normal, vector, float)",
           "color phong(normal, vector, float)"})

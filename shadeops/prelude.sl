@@ -74,3 +74,41 @@ color phong(normal N; vector V; float size)
     }
     return C;
 }
+
+/* comp and setcomp of a point, vector or normal (PRMan, 3Delight): the index selects x, y
+ * or z; as comp(color, i) does, the index is truncated and clamped to 0..2. */
+float comp(point p; float i)
+{
+    return i >= 2 ? zcomp(p) : i >= 1 ? ycomp(p) : xcomp(p);
+}
+
+float comp(vector v; float i)
+{
+    return i >= 2 ? zcomp(v) : i >= 1 ? ycomp(v) : xcomp(v);
+}
+
+float comp(normal n; float i)
+{
+    return i >= 2 ? zcomp(n) : i >= 1 ? ycomp(n) : xcomp(n);
+}
+
+void setcomp(output point p; float i; float x)
+{
+    if (i >= 2) setzcomp(p, x);
+    else if (i >= 1) setycomp(p, x);
+    else setxcomp(p, x);
+}
+
+void setcomp(output vector v; float i; float x)
+{
+    if (i >= 2) setzcomp(v, x);
+    else if (i >= 1) setycomp(v, x);
+    else setxcomp(v, x);
+}
+
+void setcomp(output normal n; float i; float x)
+{
+    if (i >= 2) setzcomp(n, x);
+    else if (i >= 1) setycomp(n, x);
+    else setxcomp(n, x);
+}
