@@ -1,7 +1,8 @@
 // Shader groups on the x86 JIT against the float interpreter's run_group, lane by lane and
 // bit for bit: standard surfaces with point, distant, spot and ambient lights, categories,
 // cones, __nondiffuse/__nonspecular, lightsource() and surface() messages, illuminance under
-// varying control flow and at several positions, light caches, every tail length.
+// varying control flow and at several positions, light caches, displacement → surface →
+// atmosphere, every tail length.
 #include "jit/interp/test_util.h"
 #include "jit/x86/test_support.h"
 
@@ -271,13 +272,28 @@ TEST(X86Group, OnlyAmbientLightsAndNoLights) {
     expect_same(surface_with(tree("shadeops/shaders/plastic.sl", {{"Kd", num(0.25f)}}), {}), "plastic, no lights");
 }
 
-TEST(X86Group, OtherMembersAreNotSupportedYet) {
+// displacement → surface → atmosphere, each on what the one before wrote back.
+TEST(X86Group, StagesRunInOrder) {
+    std::vector<GroupShader> lights = light_sets().back().second;
+    for (const char* displacement : {"shadeops/shaders/bumpy.sl", "tests/shaders/seed/wavy.sl"})
+        for (const char* atmosphere : {"shadeops/shaders/fog.sl", "shadeops/shaders/depthcue.sl"}) {
+            Group g = surface_with(tree("shadeops/shaders/plastic.sl", {{"Ks", num(0.8f)}}), lights);
+            g.displacement = tree(displacement);
+            g.atmosphere = tree(atmosphere);
+            expect_same(g, std::string(displacement) + " → plastic → " + atmosphere);
+            g.surface.reset();
+            expect_same(g, std::string(displacement) + " → " + atmosphere);
+        }
+}
+
+// Message passing between stages is not run stage by stage yet: a clear error.
+TEST(X86Group, MessagesBetweenStagesAreNotSupportedYet) {
     Group g = surface_with(tree("shadeops/shaders/plastic.sl"), {tree("shadeops/shaders/pointlight.sl")});
-    g.atmosphere = tree("shadeops/shaders/fog.sl");
+    g.atmosphere = tree("tests/shaders/lights/messagefog.sl");
     std::vector<std::string> errors;
     EXPECT_EQ(Shader::compile_group(g, Target::Avx2, errors), nullptr);
     ASSERT_FALSE(errors.empty());
-    EXPECT_NE(errors[0].find("not yet displacement or atmosphere"), std::string::npos) << errors[0];
+    EXPECT_NE(errors[0].find("message passing between the stages"), std::string::npos) << errors[0];
 }
 
 TEST(X86Group, GroupRunsTakeNoRunOptionParams) {

@@ -4,6 +4,7 @@
 
 #include "jit/common/batch_runner.h"
 #include "jit/common/group_layout.h"
+#include "jit/common/group_stages.h"
 #include "jit/common/lowering.h"
 #include "jit/common/program.h"
 #include "jit/x86/x86_ops.h"
@@ -69,22 +70,41 @@ void check_function(const ir::Function& fn, std::vector<std::string>& errors) {
 
 std::unique_ptr<Shader> Shader::compile(const ir::Function& fn, Target t, std::vector<std::string>& errors,
                                         const JitOptions& options) {
-    return build(fn, nullptr, t, errors, options);
+    return build(fn, nullptr, nullptr, t, errors, options);
 }
 
 std::unique_ptr<Shader> Shader::compile_group(const Group& group, Target t, std::vector<std::string>& errors,
                                               const JitOptions& options) {
     const size_t first_error = errors.size();
     for (const std::string& e : check_group(group)) errors.push_back(e);
-    if (!group.surface) errors.push_back("the x86 JIT runs a group with a surface shader only");
-    if (group.displacement || group.atmosphere)
-        errors.push_back("the x86 JIT runs a surface with its lights, not yet displacement or atmosphere shaders");
+    for (const std::string& e : jit::unsupported_stage_features(group)) errors.push_back(e);
     for (const GroupShader& light : group.lights) check_function(light.function, errors);
     if (errors.size() > first_error) return nullptr;
-    return build(group.surface->function, &group, t, errors, options);
+    // The stages in run_group's order, each compiled with the lights when it uses them (the
+    // surface always: lights are what a group's surface is for).
+    std::vector<std::unique_ptr<Shader>> stages;
+    for (const std::optional<GroupShader>* stage : {&group.displacement, &group.surface, &group.atmosphere}) {
+        if (!*stage) continue;
+        const GroupShader& s = **stage;
+        const bool lit = s.function.kind == ir::ShaderKind::Surface || jit::uses_lights(s.function);
+        auto shader = build(s.function, &s.params, lit ? &group.lights : nullptr, t, errors, options);
+        if (!shader) return nullptr;
+        stages.push_back(std::move(shader));
+    }
+    if (stages.size() == 1) return std::move(stages.front());
+    std::unique_ptr<Shader> shader(new Shader());
+    shader->target_ = t;
+    shader->group_ = true;
+    for (const auto& s : stages) {
+        shader->code_size_ += s->code_size_;
+        shader->spill_count_ += s->spill_count_;
+    }
+    shader->stages_ = std::move(stages);
+    return shader;
 }
 
-std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const Group* group, Target t,
+std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const ParamMap* params,
+                                      const std::vector<GroupShader>* lights, Target t,
                                       std::vector<std::string>& errors, const JitOptions& options) {
     const size_t first_error = errors.size();
     check_function(fn, errors);
@@ -103,10 +123,12 @@ std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const Group* group
         return nullptr;
     }
     program.frame_bytes = program.layout.total;
-    if (group) {
+    if (params) {
         shader->group_ = true;
-        shader->group_params_ = group->surface->params;
-        if (!jit::layout_group(program, group->lights, error)) {
+        shader->group_params_ = *params;
+    }
+    if (lights && !lights->empty()) {
+        if (!jit::layout_group(program, *lights, error)) {
             errors.push_back(error);
             return nullptr;
         }
@@ -160,6 +182,12 @@ std::vector<std::string> Shader::run(Batch& batch, const interp::RunOptions& opt
     if (!group_) return jit::run_program(*program_, code_->init, code_->body, batch, options);
     if (!options.params.empty())
         return {"a group takes each shader's overrides from the group, not RunOptions::params"};
+    // Stage by stage, each on the globals the one before wrote back (run_group's order).
+    for (const auto& stage : stages_) {
+        std::vector<std::string> errors = stage->run(batch, options);
+        if (!errors.empty()) return errors;
+    }
+    if (!stages_.empty()) return {};
     interp::RunOptions with_params = options;
     with_params.params = group_params_;
     return jit::run_program(*program_, code_->init, code_->body, batch, with_params, code_->light_inits);

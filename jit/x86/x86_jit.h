@@ -41,9 +41,10 @@ public:
     // built-in without implementation, a frame too large, the CPU lacks the target).
     static std::unique_ptr<Shader> compile(const ir::Function& fn, Target t, std::vector<std::string>& errors,
                                            const JitOptions& options = {});
-    // A group's surface with its lights (jit/group.h): each illuminance runs the lights'
-    // code, compiled into the surface's, as interp::run_group does. Displacement and
-    // atmosphere members are not supported yet (an error says so).
+    // A group (jit/group.h) as interp::run_group runs it: displacement, surface, atmosphere,
+    // each over the whole batch in turn; each illuminance runs the lights' code, compiled
+    // into the stage's. Message passing between stages is not supported yet (an error says
+    // so, as jit/common/group_stages.h lists).
     static std::unique_ptr<Shader> compile_group(const Group& group, Target t, std::vector<std::string>& errors,
                                                  const JitOptions& options = {});
     ~Shader();
@@ -64,11 +65,13 @@ public:
 private:
     Shader() = default;
     struct Code;
-    // Compiles fn (with the group's lights when group is not null).
-    static std::unique_ptr<Shader> build(const ir::Function& fn, const Group* group, Target t,
+    // Compiles fn; a group's member with its overrides and the group's lights, when given.
+    static std::unique_ptr<Shader> build(const ir::Function& fn, const ParamMap* params,
+                                         const std::vector<GroupShader>* lights, Target t,
                                          std::vector<std::string>& errors, const JitOptions& options);
     bool group_ = false;
-    ParamMap group_params_; // the surface's overrides in a group
+    ParamMap group_params_;                      // a group member's overrides
+    std::vector<std::unique_ptr<Shader>> stages_; // a group of several stages: each, in order
     Target target_ = Target::Avx2;
     std::unique_ptr<jit::ShaderProgram> program_;
     std::unique_ptr<Code> code_;
