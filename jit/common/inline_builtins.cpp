@@ -5,8 +5,11 @@
 // (fmax b, a = a > b ? a : b), and min_nan_to_b likewise.
 #include "jit/common/lowering.h"
 
+#include "runtime/ref/filterstep.h"
+#include "runtime/ref/trig.h"
 #include "runtime/ref/types.h"
 
+#include <optional>
 #include <string_view>
 
 namespace sljit::jit {
@@ -18,8 +21,11 @@ bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.
 // A triple as three registers.
 using V3 = std::array<Vec, 3>;
 
+// Also the arithmetic runtime/ref/trig.h's algorithms run on (V, M, and the ops it names).
 class InlineMath {
 public:
+    using V = Vec;
+    using M = Mask;
     explicit InlineMath(VectorOps& ops) : o_(ops) {}
     Vec k(float x) { return o_.broadcast(x); }
     Vec add(Vec a, Vec b) { return o_.binary(BinaryOp::Add, a, b); }
@@ -28,7 +34,12 @@ public:
     Vec div(Vec a, Vec b) { return o_.binary(BinaryOp::Div, a, b); }
     Vec max_nan_to_b(Vec a, Vec b) { return o_.binary(BinaryOp::Max, b, a); }
     Vec min_nan_to_b(Vec a, Vec b) { return o_.binary(BinaryOp::Min, b, a); }
+    Vec abs(Vec a) { return o_.unary(UnaryOp::Abs, a); }
+    Vec neg(Vec a) { return o_.unary(UnaryOp::Neg, a); }
+    Vec floor(Vec a) { return o_.unary(UnaryOp::Floor, a); }
+    Vec round_even(Vec a) { return o_.unary(UnaryOp::RoundEven, a); }
     Mask lt(Vec a, Vec b) { return o_.compare(CmpOp::Lt, a, b); }
+    Mask le(Vec a, Vec b) { return o_.compare(CmpOp::Le, a, b); }
     Mask gt(Vec a, Vec b) { return o_.compare(CmpOp::Gt, a, b); }
     Mask ge(Vec a, Vec b) { return o_.compare(CmpOp::Ge, a, b); }
     Vec sel(Mask m, Vec a, Vec b) { return o_.select(m, a, b); }
@@ -81,9 +92,61 @@ public:
         return r;
     }
 
+    // ref::filterstep_interval and its filters (runtime/ref/filterstep.cpp); the constants
+    // are the reference's, rounded from double as there.
+    Vec clamp01(Vec f) { return min_nan_to_b(max_nan_to_b(f, k(0)), k(1)); }
+    Vec box_step(Vec s) { return clamp01(add(s, k(0.5f))); }
+    Vec triangle_step(Vec s) {
+        Vec v = mul(k(2), s);
+        Vec a = add(k(1), v), b = sub(k(1), v);
+        Vec r = sel(lt(v, k(0)), mul(k(0.5f), mul(a, a)), sub(k(1), mul(k(0.5f), mul(b, b))));
+        return sel(le(v, k(-1)), k(0), sel(ge(v, k(1)), k(1), r));
+    }
+    Vec catmull_rom_step(Vec s) {
+        Vec a = min_nan_to_b(abs(mul(k(4), s)), k(1));
+        Vec g = add(mul(mul(sub(mul(k(0.375f), a), k(float(5.0 / 6.0))), mul(a, a)), a), a);
+        return clamp01(sel(lt(s, k(0)), sub(k(0.5f), g), add(k(0.5f), g)));
+    }
+    // The filtered step, or step(edge, c) where the width is below the reference's bound.
+    Vec filterstep(ref::StepFilter filter, Vec edge, Vec s1, Vec s2, std::optional<Vec> width) {
+        Vec c = mul(k(0.5f), add(s1, s2));
+        Vec w = abs(sub(s2, s1));
+        if (width) w = mul(w, *width); // absent, the reference's w · 1 is w
+        Mask wide = ge(w, mul(k(float(1e-8)), add(abs(c), k(1))));
+        Vec s = div(sub(c, edge), w);
+        Vec f = filter == ref::StepFilter::kBox        ? box_step(s)
+                : filter == ref::StepFilter::kTriangle ? triangle_step(s)
+                                                       : catmull_rom_step(s);
+        return sel(wide, f, sel(lt(c, edge), k(0), k(1)));
+    }
+
 private:
     VectorOps& o_;
 };
+
+// trig.h's wide lanes of a block: out holds the fast results, and the lanes beyond the fast
+// range (rare) get the wide function's.
+template <float (*Wide)(float)> void wide_trig_lanes(const float* in, float* out, uint32_t width) {
+    for (uint32_t i = 0; i < width; ++i)
+        if (ref::trig_needs_wide(in[i])) out[i] = Wide(in[i]);
+}
+
+// sin or cos: trig.h's fast path on every lane; when a lane needs the wide path, x and the
+// fast results go to scratch and a C++ call fills in those lanes.
+Vec inline_trig(VectorOps& ops, int32_t scratch, Vec x, bool cosine) {
+    InlineMath m(ops);
+    Vec fast = cosine ? ref::cos_fast(m, x) : ref::sin_fast(m, x);
+    Mask in_range = ops.compare(CmpOp::Le, m.abs(x), m.k(ref::kTrigFastLimit)); // false for NaN
+    const int32_t out = scratch + ops.width() * 4;
+    ops.store(out, fast);
+    Label done = ops.new_label();
+    ops.branch_if_none(ops.mask_not(in_range), done);
+    ops.store(scratch, x);
+    ops.call_counted_kernel(cosine ? &wide_trig_lanes<&ref::cos_wide> : &wide_trig_lanes<&ref::sin_wide>, scratch,
+                            out, uint32_t(ops.width()));
+    ops.bind(done);
+    return ops.load(out);
+}
 
 } // namespace
 
@@ -106,6 +169,7 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
     // A shader runs alone, a group of one without lights (call_fallback.cpp GroupOfOne): the
     // sum of the ambient lights is black. Light groups will replace this with their lights.
     if (name == "__ambientlights.c.") return three({m.k(0), m.k(0), m.k(0)});
+    if (name == "sin.f.f" || name == "cos.f.f") return one(inline_trig(ops_, layout_.scratch, f(0), name[0] == 'c'));
     if (name == "abs.f.f") return one(ops_.unary(UnaryOp::Abs, f(0)));
     if (name == "floor.f.f") return one(ops_.unary(UnaryOp::Floor, f(0)));
     if (name == "ceil.f.f") return one(ops_.unary(UnaryOp::Ceil, f(0)));
@@ -157,6 +221,50 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
         return true;
     }
     return false;
+}
+
+// filterstep with its parameters known now: inline, but Gaussian (erf) through its kernel.
+// The interpreter's filterstep3 reads the parameter pairs in order (the last width wins) and
+// warns about unknown names or filters: those stay fallbacks. Gaussian's kernel uses SLEEF's
+// erf (within 3e-7), so it needs approximate math.
+bool Lowering::lower_filterstep_kernel(const ir::Inst& inst) {
+    if (inst.op != ir::Opcode::Call || inst.name != "filterstep.f.fff_p" || !inst.slot_args.empty() ||
+        inst.ops.size() < 3 || (inst.ops.size() - 3) % 2 != 0)
+        return false;
+    ref::StepFilter filter = ref::kDefaultStepFilter;
+    ir::ValueId width = ir::kNoValue;
+    for (size_t k = 3; k + 1 < inst.ops.size(); k += 2) {
+        const ValueRegs& key = regs(inst.ops[k]);
+        const ValueRegs& value = regs(inst.ops[k + 1]);
+        if (!key.is_const || !key.const_string) return false;
+        if (*key.const_string == "filter" && value.kind == ir::Kind::Str) {
+            if (!value.is_const || !value.const_string) return false;
+            std::optional<ref::StepFilter> f = ref::find_step_filter(*value.const_string);
+            if (!f) return false;
+            filter = *f;
+        } else if (*key.const_string == "width" && value.kind == ir::Kind::F32) {
+            width = inst.ops[k + 1];
+        } else {
+            return false;
+        }
+    }
+    if (filter != ref::StepFilter::kGaussian) {
+        InlineMath m(ops_);
+        std::optional<Vec> w;
+        if (width != ir::kNoValue) w = comp(width, 0);
+        set_vecs(inst, {m.filterstep(filter, comp(inst.ops[0], 0), comp(inst.ops[1], 0), comp(inst.ops[2], 0), w)});
+        return true;
+    }
+    if (!approximate_math_ || !rt::target_supported(kernel_target_)) return false;
+    rt::Kernel kernel = rt::find_filterstep_kernel(kernel_target_, filter, rt::Precision::Exact);
+    if (!kernel) return false;
+    const int32_t lane = layout_.lane_bytes();
+    for (int k = 0; k < 3; ++k) ops_.store(layout_.scratch + k * lane, comp(inst.ops[size_t(k)], 0));
+    ops_.store(layout_.scratch + 3 * lane, width != ir::kNoValue ? comp(width, 0) : ops_.broadcast(1.0f));
+    const int32_t out = (layout_.scratch + 4 * lane + 63) & ~63;
+    ops_.call_kernel(kernel, layout_.scratch, out);
+    reload_result(inst, out);
+    return true;
 }
 
 } // namespace sljit::jit

@@ -1,12 +1,12 @@
-// Built-in calls: inline when inline_builtins.cpp has the callee; else a runtime/simd kernel
-// (runtime/ABI.md) when one computes the reference's bits; else through C++, the
-// interpreter's own implementation run on the block's lanes (call_fallback.cpp). Operands
-// are spilled to the frame's scratch and the result reloaded from it.
+// Built-in calls: inline when inline_builtins.cpp has the callee (filterstep too, but
+// Gaussian's); else a runtime/simd kernel (runtime/ABI.md) when one computes the reference's
+// bits; else through C++, the interpreter's own implementation run on the block's lanes
+// (call_fallback.cpp). Operands are spilled to the frame's scratch and the result reloaded
+// from it.
 #include "jit/common/lowering.h"
 
 #include "jit/common/call_fallback.h"
 
-#include "runtime/ref/filterstep.h"
 #include "runtime/ref/spline.h"
 
 #include <algorithm>
@@ -109,42 +109,6 @@ bool Lowering::lower_spline_kernel(const ir::Inst& inst) {
         at += ir::component_count(regs(inst.ops[k]).kind) * layout_.lane_bytes();
     }
     ops_.call_counted_kernel(kernel, layout_.scratch, out, uint32_t(knots));
-    reload_result(inst, out);
-    return true;
-}
-
-// The interpreter's filterstep3 reads the parameter pairs in order (the last width wins) and
-// warns about unknown names or filters: those stay fallbacks. Gaussian's kernel uses SLEEF's
-// erf (within 3e-7), so it needs approximate math.
-bool Lowering::lower_filterstep_kernel(const ir::Inst& inst) {
-    if (inst.op != ir::Opcode::Call || inst.name != "filterstep.f.fff_p" || !inst.slot_args.empty() ||
-        inst.ops.size() < 3 || (inst.ops.size() - 3) % 2 != 0 || !rt::target_supported(kernel_target_))
-        return false;
-    ref::StepFilter filter = ref::kDefaultStepFilter;
-    ir::ValueId width = ir::kNoValue;
-    for (size_t k = 3; k + 1 < inst.ops.size(); k += 2) {
-        const ValueRegs& key = regs(inst.ops[k]);
-        const ValueRegs& value = regs(inst.ops[k + 1]);
-        if (!key.is_const || !key.const_string) return false;
-        if (*key.const_string == "filter" && value.kind == Kind::Str) {
-            if (!value.is_const || !value.const_string) return false;
-            std::optional<ref::StepFilter> f = ref::find_step_filter(*value.const_string);
-            if (!f) return false;
-            filter = *f;
-        } else if (*key.const_string == "width" && value.kind == Kind::F32) {
-            width = inst.ops[k + 1];
-        } else {
-            return false;
-        }
-    }
-    if (filter == ref::StepFilter::kGaussian && !approximate_math_) return false;
-    rt::Kernel kernel = rt::find_filterstep_kernel(kernel_target_, filter, rt::Precision::Exact);
-    if (!kernel) return false;
-    const int32_t lane = layout_.lane_bytes();
-    for (int k = 0; k < 3; ++k) ops_.store(layout_.scratch + k * lane, comp(inst.ops[size_t(k)], 0));
-    ops_.store(layout_.scratch + 3 * lane, width != ir::kNoValue ? comp(width, 0) : ops_.broadcast(1.0f));
-    const int32_t out = (layout_.scratch + 4 * lane + 63) & ~63;
-    ops_.call_kernel(kernel, layout_.scratch, out);
     reload_result(inst, out);
     return true;
 }

@@ -3,7 +3,9 @@
 #include "jit/x86/test_support.h"
 #include "tools/grid.h"
 
+#include <cmath>
 #include <limits>
+#include <vector>
 
 namespace sljit::x86::testing {
 namespace {
@@ -45,6 +47,17 @@ const char* const kShaders[] = {
     "surface directions() { Ci = color normalize(P); Oi = color faceforward(N, I); }",
     "surface more_directions() { Ci = color reflect(I, N); Oi = color faceforward(N, I, P); }",
     "surface triples() { Ci = clamp(color(s, t, u), color(0), color(1)); Oi = mix(color(s), color(t), color(u, s, t)); }",
+    // sin and cos: the fast path, and the wide lanes (huge, ±inf, NaN) among them.
+    "surface trig() { Ci = color(sin(s), cos(s), sin(u)); Oi = color(cos(u), sin(t * 1e-3), cos(t * 1e4)); }",
+    // filterstep: each filter inline (the default is Catmull-Rom), with and without a width,
+    // widths of zero, below the bound, infinite and NaN included.
+    R"(surface fsteps() {
+        Ci = color(filterstep(s, t, u), filterstep(s, t, u, "filter", "box"),
+                   filterstep(s, t, u, "filter", "triangle", "width", 2));
+        Oi = color(filterstep(0.5, s, t, "filter", "catmull-rom", "width", u),
+                   filterstep(t, s, 0.25, "width", 0.5, "filter", "box", "width", s),
+                   filterstep(u, t, s, "filter", "triangle"));
+    })",
 };
 
 class InlineBuiltinsTest : public ::testing::TestWithParam<Target> {};
@@ -56,6 +69,25 @@ TEST_P(InlineBuiltinsTest, BitExactOnEdgeInputs) {
         ir::Function fn = compile_shader(src);
         EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "") << src;
     }
+}
+
+// sin and cos over a sweep of arguments, blocks mixing both paths: near multiples of π/2
+// (where the reduction cancels), around the fast path's limit, and across [-2e4, 2e4].
+TEST_P(InlineBuiltinsTest, TrigBitExactOverItsRange) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    std::vector<float> xs;
+    for (int q = -7700; q <= 7700; q += 37)
+        for (float d : {-1e-3f, 0.0f, 1e-3f}) xs.push_back(float(q * 1.5707963267948966) + d);
+    for (float limit : {12000.0f, -12000.0f})
+        for (float x = std::nextafter(limit, 0.0f), i = 0; i < 3; ++i, x = std::nextafter(x, 2 * limit))
+            xs.push_back(x);
+    for (int i = 0; i < 4001; ++i) xs.push_back(-2e4f + 10.0f * float(i) + 0.123f * float(i % 7));
+    for (int i = 0; i < 2001; ++i) xs.push_back(std::ldexp(float(i % 97) + 0.5f, i % 30 - 26) * (i % 2 ? -1.0f : 1.0f));
+    Batch batch(xs.size());
+    auto& s = batch.add("s", 1);
+    for (size_t i = 0; i < xs.size(); ++i) s.at(0, i) = xs[i];
+    ir::Function fn = compile_shader("surface sweep() { Ci = color(sin(s), cos(s), sin(-s)); Oi = cos(-s); }");
+    EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, InlineBuiltinsTest, ::testing::ValuesIn(kTargets),
