@@ -27,13 +27,23 @@ public:
     explicit Dce(Function& fn) : fn_(fn) {}
 
     bool run() {
+        uses_ = count_uses(fn_);
+        read_ = slots_read(fn_);
+        // unuse() keeps uses_ exact, so another sweep can only find something when a slot
+        // stopped being read or a value lost its last use after its definition was swept.
         for (bool again = true; again;) {
+            swept_.assign(fn_.next_value, 0);
+            late_unused_ = false;
+            bool changed = false;
+            for (Slot& s : fn_.slots) changed = region(s.init) || changed;
+            changed = region(fn_.body) || changed;
+            changed_ = changed_ || changed;
             again = false;
-            uses_ = count_uses(fn_);
-            read_ = slots_read(fn_);
-            for (Slot& s : fn_.slots) again = region(s.init) || again;
-            again = region(fn_.body) || again;
-            changed_ = changed_ || again;
+            if (changed) {
+                std::vector<bool> read = slots_read(fn_);
+                again = late_unused_ || read != read_;
+                read_ = std::move(read);
+            }
         }
         drop_unused_slots();
         return changed_;
@@ -52,6 +62,8 @@ private:
                 unuse(i);
                 gone[n - 1] = 1;
                 changed = true;
+            } else if (i.result < swept_.size()) {
+                swept_[i.result] = 1;
             }
         }
         size_t kept = 0;
@@ -66,10 +78,14 @@ private:
 
     void unuse(const Inst& i) {
         walk_one(i, [&](const Inst& x) {
-            for (ValueId v : x.ops)
-                if (v < uses_.size() && uses_[v]) --uses_[v];
-            if (x.mask < uses_.size() && uses_[x.mask]) --uses_[x.mask];
+            for (ValueId v : x.ops) drop_use(v);
+            drop_use(x.mask);
         });
+    }
+
+    void drop_use(ValueId v) {
+        if (v >= uses_.size() || !uses_[v]) return;
+        if (--uses_[v] == 0 && v < swept_.size() && swept_[v]) late_unused_ = true;
     }
 
     template <class F> static void walk_one(const Inst& i, F&& f) {
@@ -119,6 +135,8 @@ private:
     Function& fn_;
     std::vector<uint32_t> uses_;
     std::vector<bool> read_;
+    std::vector<char> swept_; // values whose definition this sweep has passed (and kept)
+    bool late_unused_ = false;
     bool changed_ = false;
 };
 
