@@ -74,6 +74,11 @@ private:
 
     void invalidate_written(const Inst& i) {
         if (loads_.empty()) return;
+        if (i.regions.empty()) { // a call: it writes its out arguments only
+            for (const SlotArg& a : i.slot_args)
+                if (a.out) invalidate(a.slot);
+            return;
+        }
         written_.assign(fn_.slots.size(), false);
         mark_written(fn_, i, written_);
         for (size_t s = 0; s < written_.size(); ++s)
