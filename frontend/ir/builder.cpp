@@ -103,9 +103,20 @@ SlotId Builder::global(std::string_view name, Type t, bool readonly) {
     return fn_.add_slot(std::move(s));
 }
 
+// Function::unique_slot_name's answer (base, base.1, base.2, ...: the first free), without
+// trying again the names this builder already handed out.
+std::string Builder::unique_slot_name(std::string_view base) {
+    auto [it, fresh] = last_suffix_.try_emplace(std::string(base), 0);
+    int n = fresh ? 0 : it->second + 1;
+    std::string name = n == 0 ? std::string(base) : std::string(base) + "." + std::to_string(n);
+    for (; fn_.find_slot(name) != kNoSlot; ++n) name = std::string(base) + "." + std::to_string(n + 1);
+    it->second = n;
+    return name;
+}
+
 SlotId Builder::local(std::string_view name, Type t) {
     Slot s;
-    s.name = fn_.unique_slot_name(name);
+    s.name = unique_slot_name(name);
     s.kind = SlotKind::Local;
     s.type = t;
     return fn_.add_slot(std::move(s));
@@ -113,7 +124,7 @@ SlotId Builder::local(std::string_view name, Type t) {
 
 SlotId Builder::mask_slot(std::string_view name) {
     Slot s;
-    s.name = fn_.unique_slot_name(name);
+    s.name = unique_slot_name(name);
     s.kind = SlotKind::Mask;
     s.type = varying(Kind::B);
     return fn_.add_slot(std::move(s));

@@ -9,6 +9,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace sljit::ir {
@@ -190,6 +191,7 @@ private:
     Inst& open_construct(Inst inst, int region_index, int kind);
     void close(int kind);
     void note_type(ValueId v, Type t);
+    std::string unique_slot_name(std::string_view base);
     [[noreturn]] void fail(const char* what) const;
 
     Function& fn_;
@@ -197,6 +199,10 @@ private:
     SlotId init_slot_ = kNoSlot;
     std::vector<Type> types_;
     std::vector<std::unique_ptr<Frame>> frames_;
+    // Per base name, the suffix this builder last gave a slot (0: the bare name). Slots are
+    // never removed while a builder works, so every earlier candidate is still taken and
+    // the search for a free name resumes there (inlining names x, x.1, x.2, ... over and over).
+    std::unordered_map<std::string, int> last_suffix_;
 };
 
 } // namespace sljit::ir
