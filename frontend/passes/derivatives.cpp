@@ -139,7 +139,7 @@ void Context::rewrite_region(Region& r) {
     out_ = saved;
 }
 
-void Context::rewrite_inst(Inst inst) {
+void Context::rewrite_inst(Inst&& inst) {
     if (!inst.regions.empty()) {
         out_->push_back(std::move(inst));
         std::vector<Inst>* here = out_;

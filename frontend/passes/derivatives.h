@@ -113,7 +113,7 @@ private:
 
     void rewrite_root(ir::Region& root, bool is_body);
     void rewrite_region(ir::Region& r);
-    void rewrite_inst(ir::Inst inst);
+    void rewrite_inst(ir::Inst&& inst); // moves it (or its replacement) into out_
     void emit_partials(const ir::Inst& i);
     void emit_load_partials(const ir::Inst& load);
     void emit_companion_stores(const ir::Inst& store);

@@ -165,6 +165,7 @@ private:
     // ----- lowering
 
     ValueId lower(const Region& in, size_t begin, size_t end, Region& out, ValueId cur) {
+        if (out.insts.empty()) out.insts.reserve(end - begin); // most copy one to one
         for (size_t k = begin; k < end; ++k) {
             const Inst& i = in.insts[k];
             switch (i.op) {
