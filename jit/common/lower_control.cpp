@@ -88,9 +88,11 @@ void Lowering::lower_lighting(const ir::Inst& inst) {
     }
     ir::SlotId l = fn_.find_slot("L");
     if (l != ir::kNoSlot && fn_.slots[l].type == ir::varying(ir::Kind::V3)) {
+        // Under the entry mask only the lanes that never run differ: no masked store.
+        const bool masked = has_region && !regs(inst.mask).is_entry;
         for (int c = 0; c < 3; ++c) {
             const int32_t at = layout_.slots[l].offset + c * lane;
-            if (has_region) ops_.store_masked(at, light[size_t(c)], mask(inst.mask));
+            if (masked) ops_.store_masked(at, light[size_t(c)], mask(inst.mask));
             else ops_.store(at, light[size_t(c)]);
         }
     }

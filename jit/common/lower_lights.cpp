@@ -13,6 +13,7 @@
 
 #include "runtime/ref/types.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -72,7 +73,31 @@ const SlotStorage* light_v3(const LightProgram& lp, const char* name) {
     return &lp.program.layout.slots[id];
 }
 
+// Whether region r reads one of `slots` outside an illuminance body.
+bool reads_outside_bodies(const ir::Region& r, const std::vector<ir::SlotId>& slots) {
+    auto listed = [&](ir::SlotId id) { return std::find(slots.begin(), slots.end(), id) != slots.end(); };
+    for (const ir::Inst& i : r.insts) {
+        if ((i.op == ir::Opcode::Load || i.op == ir::Opcode::LoadElem) && listed(i.slot)) return true;
+        for (const ir::SlotArg& a : i.slot_args)
+            if (listed(a.slot)) return true;
+        if (i.op == ir::Opcode::Illuminance) continue;
+        for (const ir::Region& sub : i.regions)
+            if (reads_outside_bodies(sub, slots)) return true;
+    }
+    return false;
+}
+
 } // namespace
+
+bool Lowering::light_values_read_in_bodies_only(const ir::Function& fn) {
+    std::vector<ir::SlotId> slots;
+    for (const char* name : {"L", "Cl", "Ol"})
+        if (ir::SlotId id = fn.find_slot(name); id != ir::kNoSlot) slots.push_back(id);
+    if (reads_outside_bodies(fn.body, slots)) return false;
+    for (const ir::Slot& s : fn.slots)
+        if (s.kind == ir::SlotKind::Param && reads_outside_bodies(s.init, slots)) return false;
+    return true;
+}
 
 std::vector<Vec> Lowering::reflection_for_lights() {
     bool solar = false;
@@ -236,9 +261,14 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
             auto light_comp = [&](const SlotStorage* s) {
                 return s ? ops_.load(lp.base + s->offset + c * lane) : ops_.broadcast(0.0f);
             };
-            if (to_l) ops_.store_masked(to_l->offset + c * lane, L[size_t(c)], on);
-            if (to_cl) ops_.store_masked(to_cl->offset + c * lane, light_comp(cl), on);
-            if (to_ol) ops_.store_masked(to_ol->offset + c * lane, light_comp(ol), on);
+            auto put = [&](const SlotStorage* to, Vec v) {
+                if (!to) return;
+                if (light_values_local_) ops_.store(to->offset + c * lane, v);
+                else ops_.store_masked(to->offset + c * lane, v, on);
+            };
+            put(to_l, L[size_t(c)]);
+            put(to_cl, light_comp(cl));
+            put(to_ol, light_comp(ol));
         }
         const Mask saved_mask = light_mask_;
         const int saved_light = current_light_;

@@ -18,6 +18,7 @@ Lowering::Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels, b
         if (ir::is_call(i.op) && i.name.rfind("random.", 0) == 0)
             random_sites_.emplace(&i, int(random_sites_.size()));
     });
+    light_values_local_ = light_values_read_in_bodies_only(fn_);
 }
 
 void Lowering::fail(const std::string& message) {
@@ -74,7 +75,12 @@ void Lowering::lower_inst(const ir::Inst& inst) {
     case Opcode::CallSe:
         if (!lower_group_call(inst)) lower_call(inst);
         return;
-    case Opcode::MaskEntry: def(inst).mask = entry_mask(); return;
+    case Opcode::MaskEntry: {
+        ValueRegs& v = def(inst);
+        v.mask = entry_mask();
+        v.is_entry = true;
+        return;
+    }
     case Opcode::MaskLight:
         def(inst).mask = light_mask_.valid() ? light_mask_ : ops_.mask_const(false);
         return;

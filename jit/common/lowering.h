@@ -36,6 +36,7 @@ private:
         ir::Kind kind = ir::Kind::Void;
         ir::Type type;
         bool is_const = false;
+        bool is_entry = false; // mask.entry: the block's live lanes
         std::array<float, 16> constant{};
         bool const_bool = false;
         const std::string* const_string = nullptr;
@@ -83,6 +84,8 @@ private:
     // Light l's code on `region` at `position` (and R, empty when no light uses it).
     void run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection, Mask region);
     std::vector<Vec> reflection_for_lights();
+    // Whether fn reads L, Cl or Ol only inside illuminance bodies.
+    static bool light_values_read_in_bodies_only(const ir::Function& fn);
     // Whether light l matches the selector (uniform); `known`: its category when fixed.
     Mask check_category(Ptr selector, uint32_t light, const std::string* known);
 
@@ -120,6 +123,9 @@ private:
     std::vector<Label> fnblock_ends_;
     Mask light_mask_;            // mask.light of the lighting body being lowered
     int current_light_ = -1;     // the light whose illuminance body is being lowered
+    // L, Cl and Ol are read only inside illuminance bodies (on the lanes each light sets),
+    // so illuminance may store them on every lane.
+    bool light_values_local_ = false;
     ir::ValueId cond_ = ir::kNoValue; // operand of the last `cond`
     Label loop_limit_;           // reached when a loop runs too long
     bool uses_loop_limit_ = false;
