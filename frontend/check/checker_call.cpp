@@ -77,6 +77,28 @@ bool known_param(const std::string& fn, const std::string& name) {
     return true; // trace, occlusion, gather, …: renderer-specific, accepted as written
 }
 
+// Calls of later renderers that real shaders make, for a diagnostic that says why.
+const char* foreign_function(const std::string& name) {
+    static const std::pair<const char*, const char*> kForeign[] = {
+        {"rayinfo", "PRMan 13 ray tracing"},      {"transmission", "PRMan 11 ray tracing"},
+        {"photonmap", "PRMan 11 photon maps"},    {"caustic", "PRMan 11 photon maps"},
+        {"subsurface", "PRMan 13 subsurface"},    {"bake3d", "PRMan 13 point-cloud baking"},
+        {"texture3d", "PRMan 13 point clouds"},   {"bake", "PRMan 12 baking"},
+        {"ptexture", "PRMan 15 Ptex"},            {"getlights", "RSL 2 shader objects"},
+        {"resize", "PRMan 13 resizable arrays"},  {"push", "PRMan 13 resizable arrays"},
+        {"pop", "PRMan 13 resizable arrays"},     {"shadingnormal", "PRMan 13"},
+        {"isindirectray", "3Delight ray tracing"}, {"rayhittest", "BMRT ray tracing"},
+    };
+    for (const auto& [fn, origin] : kForeign)
+        if (name == fn) return origin;
+    return nullptr;
+}
+
+// The lookups whose parameter lists RI Spec 3.2 defines, names and value types both.
+bool strict_params(const std::string& fn) {
+    return fn == "texture" || fn == "environment" || fn == "shadow" || fn == "filterstep";
+}
+
 } // namespace
 
 int Checker::match_cost(const Overload& o, const Expr& call) const {
@@ -153,6 +175,7 @@ const Overload* Checker::resolve(Expr& call, std::vector<const Overload*>& candi
 void Checker::check_call(Expr& e, Scope& scope, Type expected) {
     for (auto& a : e.args) check_expr(*a, scope);
     e.type = Type(BaseType::Error);
+    if (fold_arraylength(e, scope)) return;
 
     std::vector<Overload*> user;
     scope.collect_functions(e.name, user);
@@ -164,6 +187,8 @@ void Checker::check_call(Expr& e, Scope& scope, Type expected) {
     if (user.empty() && builtins.empty()) {
         if (scope.find_variable(e.name))
             error(e.loc, "\"" + e.name + "\" is a variable, not a function");
+        else if (const char* origin = foreign_function(e.name))
+            error(e.loc, "unknown function \"" + e.name + "\" (" + origin + ": not supported)");
         else
             error(e.loc, "unknown function \"" + e.name + "\"");
         return;
@@ -257,6 +282,9 @@ void Checker::check_param_list(Expr& call, const Overload& o, size_t first) {
             warning(name.loc, "unknown parameter \"" + name.name + "\" to " + o.name + "()");
             continue;
         }
+        // The renderer-specific calls (occlusion, indirectdiffuse, trace…) take strings
+        // ("filename", "environmentmap", "hitsides"), colors and outputs: any type passes.
+        if (!strict_params(o.name)) continue;
         bool wants_string = name.name == "filter" || name.name.find("wrap") != std::string::npos;
         bool wants_color = name.name == "fill" && o.sig.return_type.base == BaseType::Color;
         bool ok = wants_string ? value.type.is_string()
@@ -306,6 +334,29 @@ void Checker::check_spline(Expr& call, const Overload& o) {
         error(call.loc, "spline basis \"" + basis + "\" cannot use " + std::to_string(knots) +
                             " knots (it needs 4, " + std::to_string(4 + step) + ", " +
                             std::to_string(4 + 2 * step) + ", ...)");
+}
+
+// arraylength(a) (PRMan 13) of an array whose length the declaration fixes is that
+// constant: the call becomes the number, so nothing later sees it.
+bool Checker::fold_arraylength(Expr& e, Scope& scope) {
+    if (e.name != "arraylength" || e.args.size() != 1) return false;
+    std::vector<Overload*> user;
+    scope.collect_functions(e.name, user);
+    if (!user.empty()) return false; // a shader's own arraylength()
+    Type t = e.args[0]->type;
+    if (t.is_error()) return true;
+    if (!t.is_array() || t.array_length <= 0) {
+        error(e.args[0]->loc, "arraylength() needs an array of fixed length, not " + type_name(t));
+        return true;
+    }
+    double length = t.array_length;
+    e.kind = ExprKind::Number;
+    e.name.clear();
+    e.args.clear();
+    e.number = length;
+    e.type = Type(BaseType::Float);
+    e.varying = false;
+    return true;
 }
 
 void Checker::check_call_special(Expr& call, const Overload& o) {

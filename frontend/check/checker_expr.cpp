@@ -2,6 +2,7 @@
 #include "frontend/check/checker_impl.h"
 
 #include "frontend/check/constant_eval.h"
+#include "frontend/check/globals.h"
 
 #include <cstdio>
 
@@ -52,6 +53,15 @@ void Checker::check_expr(Expr& e, Scope& scope, Type expected) {
     }
 }
 
+// A shading global of some shader kind, used in a shader of a kind without it (Aqsis's
+// imagers read s and t, RI's have neither).
+bool Checker::is_other_kinds_global(const std::string& name) const {
+    if (shader_kind_ == ShaderKind::None) return false;
+    for (const GlobalVar& g : globals_for(ShaderKind::None))
+        if (name == g.name) return true;
+    return false;
+}
+
 void Checker::check_ident(Expr& e, Scope& scope) {
     Symbol* s = scope.find_variable(e.name);
     if (!s) {
@@ -59,6 +69,9 @@ void Checker::check_ident(Expr& e, Scope& scope) {
         scope.collect_functions(e.name, fns);
         if (!fns.empty() || builtin_overloads().count(e.name))
             error(e.loc, "\"" + e.name + "\" is a function, not a variable");
+        else if (is_other_kinds_global(e.name))
+            error(e.loc, "\"" + e.name + "\" is not a global variable of " +
+                             shader_kind_name(shader_kind_) + " shaders");
         else
             error(e.loc, "undefined variable \"" + e.name + "\"");
         e.type = Type(BaseType::Error);

@@ -60,6 +60,8 @@ private:
     int match_cost(const Overload& o, const Expr& call) const;
     void check_param_list(Expr& call, const Overload& o, size_t first);
     void check_call_special(Expr& call, const Overload& o);
+    bool fold_arraylength(Expr& e, Scope& scope);
+    bool is_other_kinds_global(const std::string& name) const;
     void check_spline(Expr& call, const Overload& o);
     bool call_result_varying(const Expr& call, const Overload& o) const;
 

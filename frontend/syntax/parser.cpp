@@ -231,6 +231,7 @@ std::unique_ptr<FunctionDecl> Parser::parse_function(ShaderKind shader, const Ty
         error_here("expected a name before " + describe(peek()));
     }
     fn->params = parse_formals();
+    if (shader != ShaderKind::None) default_missing_shader_params(*fn);
     if (at(TokenKind::LBrace)) {
         fn->body = parse_block();
     } else {
@@ -327,6 +328,19 @@ void Parser::skip_to_block_end() {
 }
 
 // Recovery inside a block: skip past the next ';', or stop before a '}' or a statement start.
+// A shader parameter without a default (3Delight and PRMan 13 output AOVs are often
+// written so) starts at zero, or the empty string.
+void Parser::default_missing_shader_params(FunctionDecl& fn) {
+    for (VarDecl& p : fn.params) {
+        if (p.init || p.type.is_array() || p.type.is_error()) continue;
+        bool text = p.type.is_string();
+        diags_.warning(p.loc, "shader parameter \"" + p.name + "\" has no default value; " +
+                                  (text ? "\"\"" : "0") + " is assumed");
+        p.init = std::make_unique<Expr>(text ? ExprKind::String : ExprKind::Number, p.loc);
+        if (!text) p.init->name = "0"; // the spelling: a Number without one is a parse error
+    }
+}
+
 // Skips `name (…) {…}` whole, for a definition in a dialect we do not compile.
 void Parser::skip_foreign_definition() {
     while (!at(TokenKind::End) && !at(TokenKind::LParen) && !at(TokenKind::LBrace)) next();
@@ -428,6 +442,7 @@ StmtPtr Parser::parse_statement_inner() {
             } while (!stopped() && accept(TokenKind::Comma));
         }
         expect(TokenKind::RParen, "')'");
+        if (kind == StmtKind::Illuminance) drop_illuminance_params(*s);
         s->body.push_back(parse_body_statement());
         return s;
     }
@@ -442,6 +457,21 @@ StmtPtr Parser::parse_statement_inner() {
     s->expr = discard_postfix_value(parse_expr());
     if (!expect(TokenKind::Semicolon, "';'")) sync_statement();
     return s;
+}
+
+// PRMan 13 lets illuminance end with "name", value pairs ("lightcache", "send:light:…"):
+// hints and messages to the lights, which a light loop without them computes the same way
+// but for what a light would have received. They start at the first string constant
+// after the category (a position is never a string).
+void Parser::drop_illuminance_params(Stmt& s) {
+    for (size_t i = 1; i < s.args.size(); ++i) {
+        if (s.args[i]->kind != ExprKind::String) continue;
+        diags_.warning(s.args[i]->loc, "illuminance parameters (PRMan 13) are ignored: \"" +
+                                           s.args[i]->name + "\"" +
+                                           (s.args.size() - i > 2 ? " and the rest" : ""));
+        s.args.resize(i);
+        return;
+    }
 }
 
 // PRMan 13's ray-tracing loop `gather (…) stmt [else stmt]`: parsed so that the error is

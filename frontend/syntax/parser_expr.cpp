@@ -113,6 +113,7 @@ ExprPtr Parser::make_increment(ExprPtr target, TokenKind op, SourceLoc loc, bool
     auto one = [loc] {
         auto n = std::make_unique<Expr>(ExprKind::Number, loc);
         n->number = 1;
+        n->name = "1"; // the spelling: a Number without one stands for a parse error
         return n;
     };
     auto assign = std::make_unique<Expr>(ExprKind::Assign, loc);

@@ -53,6 +53,8 @@ private:
     std::unique_ptr<FunctionDecl> parse_function(ShaderKind shader, const TypeSpec* ret);
     void skip_definition();
     void skip_foreign_definition();
+    void default_missing_shader_params(FunctionDecl& fn);
+    void drop_illuminance_params(Stmt& s);
 
     // Statements (parser.cpp)
     StmtPtr parse_block();

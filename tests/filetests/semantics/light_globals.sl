@@ -5,4 +5,4 @@ light light_globals() {
     Ci = 1;
 }
 
-//! expect: "light_globals.sl", line 5: shader "light_globals" - error: undefined variable "Ci"
+//! expect: "light_globals.sl", line 5: shader "light_globals" - error: "Ci" is not a global variable of light shaders
