@@ -307,6 +307,13 @@ constexpr BuiltinSpec kBuiltins[] = {
     // ---- ray-traced lookups (PRMan 11 and later) -------------------------------------------
     {"float occlusion(point, normal, float, params)", kPure},
     {"color indirectdiffuse(point, normal, float, params)", kPure},
+    // BMRT's ray queries, in the empty world the lookups above also see (prelude.sl).
+    {"float raylevel()", kPrelude},
+    {"float isshadowray()", kPrelude},
+    {"color visibility(point, point)", kPrelude},
+    {"float fulltrace(point, vector, output color, output float, output point, output vector, "
+     "output point, output vector)",
+     kPrelude},
 };
 
 } // namespace

@@ -385,9 +385,11 @@ TEST(Builtins, LightingShadeopsAreInlinedPreludeFunctions) {
     std::set<std::string> prelude;
     for (const auto& [p, flags] : parsed_table())
         if (flags & sljit::kPrelude) prelude.insert(p.name);
-    // comp and setcomp: only their point, vector and normal overloads (PRMan's additions).
+    // comp and setcomp: only their point, vector and normal overloads (PRMan's additions);
+    // then BMRT's ray queries.
     EXPECT_EQ(prelude, (std::set<std::string>{"ambient", "diffuse", "specular", "specularbrdf",
-                                              "phong", "comp", "setcomp"}));
+                                              "phong", "comp", "setcomp", "raylevel",
+                                              "isshadowray", "visibility", "fulltrace"}));
     for (const char* s :
          {"color ambient()", "color diffuse(normal)", "color specular(normal, vector, float)",
           "color phong(normal, vector, float)"})

@@ -112,3 +112,35 @@ void setcomp(output normal n; float i; float x)
     else if (i >= 1) setycomp(n, x);
     else setxcomp(n, x);
 }
+
+/* BMRT's ray queries. A grid is shaded from the camera in a world with nothing to hit
+ * (trace() is black, occlusion() 0): every point is at ray level 0, no ray is a shadow
+ * ray, nothing occludes the path between two points, and a traced ray escapes. */
+float raylevel()
+{
+    return 0;
+}
+
+float isshadowray()
+{
+    return 0;
+}
+
+color visibility(point from; point to)
+{
+    return 1;
+}
+
+/* Returns 0, no hit: the hit distance is beyond any scene (1e30), and the ray leaves from
+ * where it started, in its own direction. */
+float fulltrace(point pos; vector dir; output color hitcolor; output float hitdist;
+                output point Phit; output vector Nhit; output point Pmiss; output vector Rmiss)
+{
+    hitcolor = 0;
+    hitdist = 1.0e30;
+    Phit = pos;
+    Nhit = 0;
+    Pmiss = pos;
+    Rmiss = dir;
+    return 0;
+}
