@@ -105,7 +105,18 @@ void Lowering::lower_lighting(const ir::Inst& inst) {
                                           ir::Kind::B, region);
         lit = ops_.mask_binary(MaskOp::And, ops_.load_mask(at), has_region ? mask(inst.mask) : entry_mask());
     }
-    for (int c = 0; c < 3; ++c) ops_.store_masked(layout_.light_dir + c * lane, light[size_t(c)], lit);
+    // light_dir is read on lit lanes only: when this is the light's one illuminate or solar,
+    // run once (in no loop), no other lane's value needs keeping.
+    size_t emissions = 0, loops = 0;
+    ir::walk(fn_, [&](const ir::Inst& i) {
+        emissions += i.op == Opcode::Illuminate || i.op == Opcode::Solar;
+        loops += i.op == Opcode::Loop;
+    });
+    for (int c = 0; c < 3; ++c) {
+        const int32_t at = layout_.light_dir + c * lane;
+        if (emissions == 1 && loops == 0) ops_.store(at, light[size_t(c)]);
+        else ops_.store_masked(at, light[size_t(c)], lit);
+    }
     ops_.store_mask(layout_.lit, ops_.mask_binary(MaskOp::Or, ops_.load_mask(layout_.lit), lit));
     Mask saved = light_mask_;
     light_mask_ = lit;

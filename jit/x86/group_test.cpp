@@ -261,7 +261,20 @@ TEST(X86Group, LightsThatDoMore) {
             illuminance(P + N) { a += 2 * Cl; }
             Ci = a;
         })");
+    // Several illuminate statements, and one run in a loop: each lane keeps the L of the last
+    // cone that lit it.
+    GroupShader two_cones = text(R"(
+        light twocones(point a = point(0, 1, 0); point b = point(1, -1, 0)) {
+            illuminate(a, vector(0, 0, 1), 0.6) { Cl = 1; }
+            illuminate(b, vector(0, 0, 1), 0.6) { Cl += color(0, 0.5, 0); }
+        })");
+    GroupShader looped_cones = text(R"(
+        light loopedcones() {
+            float i;
+            for (i = 0; i < 2; i += 1) { illuminate(point(i, 0, 0), vector(0, 0, 1), 0.4 + 0.3 * i) { Cl = i + 1; } }
+        })");
     expect_same(surface_with(surface, {varying_param, random_light, looping, printing}), "lights that do more");
+    expect_same(surface_with(tree("shadeops/shaders/plastic.sl"), {two_cones, looped_cones}), "several cones");
     expect_same(surface_with(tree("shadeops/shaders/plastic.sl"), {printing, varying_param}), "plastic, noisy");
 }
 
