@@ -12,7 +12,9 @@ int cmd_check(int argc, char** argv) {
         std::fprintf(stderr, "usage: sljit check [-I dir] [-D name[=value]] [-U name] FILE.sl...\n");
         return 2;
     }
-    opts.compile.lower = false;
+    // Lowered too (without the passes): some errors show only once calls are inlined, such
+    // as diffuse() inside an illuminance body (lighting loops cannot nest).
+    opts.compile.optimize = false;
     int failed = 0;
     for (const std::string& file : opts.files) {
         auto c = compile_file(file, opts.compile);

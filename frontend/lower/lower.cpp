@@ -179,6 +179,18 @@ void Lowering::lower_statement(const Stmt& s) {
 }
 
 void Lowering::lower_lighting(const Stmt& s) {
+    auto name = [](const Stmt& st) {
+        return st.kind == StmtKind::Illuminance ? "illuminance" : st.kind == StmtKind::Illuminate ? "illuminate" : "solar";
+    };
+    if (lighting_) {
+        // Lighting regions do not nest (IR.md): the checker sees a nested statement, but
+        // one reached through a call (diffuse() in an illuminance body) shows only here.
+        bool through_call = inline_stack_.size() > lighting_inline_depth_;
+        SourceLoc at = through_call ? inline_stack_[lighting_inline_depth_].call : s.loc;
+        diags_.error(at, std::string(through_call ? "this call runs " : "") + name(s) + " inside " + name(*lighting_) +
+                             ", and lighting loops cannot nest");
+        return;
+    }
     std::vector<ir::ValueId> args;
     ir::ValueId category = ir::kNoValue;
     size_t first = 0;
@@ -196,7 +208,10 @@ void Lowering::lower_lighting(const Stmt& s) {
     case StmtKind::Illuminate: b_.begin_illuminate(arg(0), arg(1), arg(2)); break;
     default: b_.begin_solar(arg(0), arg(1)); break;
     }
+    lighting_ = &s;
+    lighting_inline_depth_ = inline_stack_.size();
     lower_statement(*s.body[0]);
+    lighting_ = nullptr;
     b_.end_lighting();
 }
 
@@ -252,7 +267,7 @@ ir::ValueId Lowering::inline_call(const Expr& call, const FunctionDecl& fn) {
     ir::SlotId result = ir::kNoSlot;
     if (!fn.return_type.is_void())
         result = b_.local(fn.name + ".result", ir_type(fn.return_type, true));
-    inline_stack_.push_back({&fn, result});
+    inline_stack_.push_back({&fn, result, call.loc});
     b_.begin_fnblock();
     if (fn.body) lower_block(*fn.body);
     b_.end_fnblock();

@@ -60,8 +60,13 @@ private:
     struct InlineFrame {
         const FunctionDecl* fn;
         ir::SlotId result;
+        SourceLoc call; // where the call is
     };
     std::vector<InlineFrame> inline_stack_;
+    // The lighting statement (illuminance, illuminate, solar) being lowered, if any, and how
+    // many inlined calls were open when it began: one inside it is an error at that call.
+    const Stmt* lighting_ = nullptr;
+    size_t lighting_inline_depth_ = 0;
 };
 
 } // namespace sljit

@@ -174,8 +174,8 @@ Outcome run_file(const std::string& path, bool bless) {
     std::string dir = dir_of(path);
     opts.preprocess.include_dirs.push_back(dir);
     if (!apply_args(spec.args, dir, opts, outcome.report)) return outcome;
-    opts.lower = spec.mode != "check";
-    opts.optimize = spec.pass != "lowered";
+    // check lowers too, as `sljit check` does: some errors show only once calls are inlined.
+    opts.optimize = spec.mode != "check" && spec.pass != "lowered";
     if (spec.mode == "ir" && !spec.pass.empty() && spec.pass != "lowered") opts.dump_after = spec.pass;
 
     auto c = compile_source(base_of(path), text, opts);

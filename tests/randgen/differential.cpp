@@ -14,12 +14,82 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <set>
 
 namespace sljit::randgen {
 
+const char* const kHarnessLights = R"(
+light rg_point(float intensity = 1; color lightcolor = color(1, 0.9, 0.8);
+               point from = point(0.5, 0.5, -0.5); string __category = "key";
+               output float __nondiffuse = 0)
+{
+    illuminate (from) Cl = intensity * lightcolor / (1 + L . L);
+}
+light rg_spot(float intensity = 0.9; color lightcolor = color(0.8, 0.9, 1);
+              point from = point(-0.6, 0.4, -1), to = point(0, 0, 1);
+              float coneangle = 0.6, conecos = 0.825; string __category = "spot,key";
+              float __nonspecular = 1)
+{
+    vector A = normalize(to - from);
+    illuminate (from, A, coneangle)
+        Cl = intensity * lightcolor * smoothstep(conecos, 1, normalize(L) . A) / (1 + L . L);
+}
+light rg_distant(float intensity = 0.8; point to = point(0.3, -0.4, 1); string __category = "fill")
+{
+    solar (to, 0) Cl = intensity * color(1, 1, 0.9);
+}
+light rg_sky(float intensity = 0.5; float __nondiffuse = 1)
+{
+    solar () Cl = intensity * color(0.6, 0.7, 1);
+}
+light rg_ambient(float intensity = 0.2)
+{
+    Cl = intensity;
+}
+)";
+
 namespace {
+
+// The harness's lights after the pass pipeline, compiled once.
+const std::vector<GroupShader>& harness_lights() {
+    static const std::vector<GroupShader> lights = [] {
+        CompileOptions co;
+        co.verify = true;
+        auto c = compile_source("randgen_lights.sl", kHarnessLights, co);
+        if (!c->ok()) {
+            std::fprintf(stderr, "randgen: the harness's lights do not compile:\n%s", c->diags.render(true).c_str());
+            std::abort();
+        }
+        std::vector<GroupShader> out;
+        for (ir::Function& fn : c->module.functions) out.push_back(GroupShader{std::move(fn), {}});
+        return out;
+    }();
+    return lights;
+}
+
+// What one run shades: the surface alone, or in a group with the harness's lights. The
+// surface's per-point parameter values (run_options) move into the group's instance.
+struct Subject {
+    const ir::Function* surface;
+    bool lit;
+
+    Group group(const interp::RunOptions& options) const {
+        Group g;
+        g.surface = GroupShader{*surface, options.params};
+        g.lights = harness_lights();
+        return g;
+    }
+    template <typename B> std::vector<std::string> run(B& batch, const interp::RunOptions& options) const {
+        if (!lit) return interp::run(*surface, batch, options);
+        interp::RunOptions o = options;
+        o.params.clear();
+        return interp::run_group(group(options), batch, o);
+    }
+    Subject with(const ir::Function& fn) const { return {&fn, lit}; }
+};
 
 constexpr size_t kMaxMessages = 4; // per comparison: enough to see the pattern
 // Perturbed runs (DiffOptions::perturbed_runs, 6): a quantity that is pure rounding noise
@@ -265,8 +335,9 @@ void add_errors(const std::string& what, const std::vector<std::string>& errors,
 // a uniform store after a varying return, or a uniform loop counter of a loop whose
 // condition varies, runs "when any lane is live", and which lanes share a block decides
 // that (IR.md section 9), so one whole-batch run is not the oracle for uniform outputs.
-Batch interp_in_blocks(const ir::Function& fn, const Batch& inputs, size_t width,
+Batch interp_in_blocks(const Subject& subject, const Batch& inputs, size_t width,
                        const DiffOptions& options, DiffResult& r) {
+    const ir::Function& fn = *subject.surface;
     Batch out = inputs;
     for (size_t start = 0; start < inputs.count(); start += width) {
         size_t n = std::min(width, inputs.count() - start);
@@ -276,7 +347,7 @@ Batch interp_in_blocks(const ir::Function& fn, const Batch& inputs, size_t width
             for (int c = 0; c < var.components; ++c)
                 for (size_t i = 0; i < n; ++i) v.at(c, i) = var.at(c, start + i);
         }
-        add_errors("float interpreter in blocks", interp::run(fn, block, run_options(fn, start, n, options.random_seed)), r);
+        add_errors("float interpreter in blocks", subject.run(block, run_options(fn, start, n, options.random_seed)), r);
         for (const auto& [name, var] : block) {
             auto& v = out.add(name, var.components);
             for (int c = 0; c < var.components; ++c)
@@ -286,9 +357,12 @@ Batch interp_in_blocks(const ir::Function& fn, const Batch& inputs, size_t width
     return out;
 }
 
-void compare_jits(const ir::Function& fn, const Batch& inputs, const interp::RunOptions& ro,
+void compare_jits(const Subject& subject, const Batch& inputs, const interp::RunOptions& ro,
                   const std::vector<bool>& ill, const DiffOptions& options, DiffResult& r) {
+    const ir::Function& fn = *subject.surface;
     bool exact = !uses_approximations(fn);
+    if (subject.lit)
+        for (const GroupShader& light : harness_lights()) exact = exact && !uses_approximations(light.function);
     for (const std::string& name : cli::backend_names()) {
         if (name.rfind("interp", 0) == 0) continue;
         std::string why;
@@ -297,7 +371,14 @@ void compare_jits(const ir::Function& fn, const Batch& inputs, const interp::Run
             continue;
         }
         std::vector<std::string> errors;
-        auto shader = cli::compile_for_backend(name, fn, errors);
+        interp::RunOptions run_ro = ro;
+        std::unique_ptr<cli::CompiledShader> shader;
+        if (subject.lit) {
+            run_ro.params.clear();
+            shader = cli::compile_group_for_backend(name, subject.group(ro), errors);
+        } else {
+            shader = cli::compile_for_backend(name, fn, errors);
+        }
         if (!shader) {
             std::string joined;
             for (const std::string& e : errors) joined += (joined.empty() ? "" : "; ") + e;
@@ -305,11 +386,11 @@ void compare_jits(const ir::Function& fn, const Batch& inputs, const interp::Run
             continue;
         }
         Batch b = inputs;
-        std::vector<std::string> run_errors = shader->run(b, ro);
+        std::vector<std::string> run_errors = shader->run(b, run_ro);
         add_errors(name + " run", run_errors, r);
         if (!run_errors.empty()) continue;
         r.jit_run.push_back(name);
-        Batch reference = interp_in_blocks(fn, inputs, name == "avx512" ? 16 : 8, options, r);
+        Batch reference = interp_in_blocks(subject, inputs, name == "avx512" ? 16 : 8, options, r);
         compare_float_float(name, b, reference, exact, ill, options.jit_tolerance, r, &r.max_jit_error);
     }
 }
@@ -327,6 +408,7 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
     }
     r.compiled = true;
     const ir::Function& fn = c->module.functions[0];
+    const Subject subject{&fn, options.lights};
     Batch inputs = make_inputs(options);
     r.lanes = inputs.count();
     interp::RunOptions ro = run_options(fn, 0, inputs.count(), options.random_seed);
@@ -334,9 +416,9 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
     ro.warnings = &warnings;
 
     Batch f = inputs;
-    add_errors("float interpreter", interp::run(fn, f, ro), r);
+    add_errors("float interpreter", subject.run(f, ro), r);
     BatchD d = to_double(inputs);
-    add_errors("double interpreter", interp::run(fn, d, ro), r);
+    add_errors("double interpreter", subject.run(d, ro), r);
     std::vector<BatchD> moved;
     for (uint64_t salt = 1; salt <= uint64_t(options.perturbed_runs) && r.problems.empty(); ++salt) {
         double amplitude = salt % 2 ? 1e-6 : 1e-5;
@@ -346,7 +428,7 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
         for (auto& [name, m] : moved_ro.spaces) // the named spaces move too
             for (size_t k = 0; k < m.size(); ++k)
                 if (m[k] != 0 && m[k] != 1) m[k] *= float(1 + amplitude * (k % 2 ? 0.7 : -0.6));
-        add_errors("perturbed double interpreter", interp::run(moved_fn, moved.back(), moved_ro), r);
+        add_errors("perturbed double interpreter", subject.with(moved_fn).run(moved.back(), moved_ro), r);
     }
     if (!r.problems.empty()) return r;
 
@@ -375,12 +457,12 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
             for (const std::string& e : ir::verify(plain_fn))
                 r.problems.push_back("unoptimized IR after mask: " + e);
             Batch ub = inputs;
-            std::vector<std::string> errs = interp::run(plain_fn, ub, ro);
+            std::vector<std::string> errs = subject.with(plain_fn).run(ub, ro);
             add_errors("unoptimized float interpreter", errs, r);
             if (errs.empty()) compare_float_float("unoptimized", ub, f, true, ill, 0, r, nullptr);
         }
     }
-    if (options.run_jit) compare_jits(fn, inputs, ro, ill, options, r);
+    if (options.run_jit) compare_jits(subject, inputs, ro, ill, options, r);
     return r;
 }
 

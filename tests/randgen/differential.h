@@ -25,7 +25,16 @@ struct DiffOptions {
     bool compare_unoptimized = false; // also run the program compiled without the IR passes
     int perturbed_runs = 6;           // see run_differential; 0 (cheaper): every lane compared
     bool run_jit = true;
+    // Shade the surface lit by the harness's lights (kHarnessLights) as a shader group, on
+    // every backend; off, it runs alone (its illuminance loops see no light).
+    bool lights = false;
 };
+
+// The harness's lights, one SL file: a point light, a spotlight with a cone, a distant light
+// (solar with an axis), a sky (solar with none) and an ambient light, with categories,
+// __nondiffuse/__nonspecular and intensities whose Cl sum to at most kLightBound
+// (generator.h). Point lights fall off as 1 / (1 + |L|²), so no lane sits on a pole.
+extern const char* const kHarnessLights;
 
 struct DiffResult {
     bool compiled = false;

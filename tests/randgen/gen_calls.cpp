@@ -255,16 +255,19 @@ Expr Generator::call_triple(Ty ty, int depth, bool uniform) {
         case 6:
             if (uniform) return constant_triple(ty, 0, 1);
             return {"color random()", ty, true, 1};
-        case 7: { // the lighting shadeops of prelude.sl: no lights here, but the inlining runs
-            if (uniform) return constant_triple(ty, 0, 1);
+        case 7: { // the lighting shadeops of prelude.sl (with lights when options_.lights)
+            if (uniform || in_illuminance_) return constant_triple(ty, 0, 1); // no nested loops
             Expr n = gen_triple(Ty::Normal, d, uniform);
-            switch (rng_.below(4)) {
-            case 0: return {"ambient()", ty, true, 1};
-            case 1: return call("diffuse", {n}, ty, 1, true);
+            double b = options_.lights ? kLightBound : 1;
+            int which = rng_.below(4);
+            lights_used_ = lights_used_ || which > 0; // ambient() is a sum, not a loop
+            switch (which) {
+            case 0: return {"ambient()", ty, true, b};
+            case 1: return call("diffuse", {n}, ty, b, true);
             case 2: return call("specular", {n, Expr{"-I", Ty::Vector, true, 1}, constant_float(0.05, 0.5)},
-                                ty, 1, true);
+                                ty, b, true);
             default: return call("phong", {n, Expr{"-I", Ty::Vector, true, 1}, constant_float(1, 20)},
-                                 ty, 1, true);
+                                 ty, b, true);
             }
         }
         default: return call_noise(ty, depth, uniform);
@@ -342,9 +345,11 @@ Expr Generator::call_user(Ty ty, int depth, bool uniform) {
     if (uniform) return leaf(ty, uniform);
     std::vector<const FuncInfo*> fits;
     for (const FuncInfo& f : functions_)
-        if (f.result == ty || (is_point_like(f.result) && is_point_like(ty))) fits.push_back(&f);
+        if ((f.result == ty || (is_point_like(f.result) && is_point_like(ty))) && callable_here(f))
+            fits.push_back(&f);
     if (fits.empty()) return leaf(ty, uniform);
     const FuncInfo& fn = *rng_.pick(fits);
+    lights_used_ = lights_used_ || fn.lights;
     std::string text = fn.name + "(";
     for (size_t i = 0; i < fn.params.size(); ++i) {
         const FuncParam& p = fn.params[i];

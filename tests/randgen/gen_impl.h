@@ -54,6 +54,7 @@ struct FuncInfo {
     std::string name;
     Ty result;   // Ty::Bool stands for void
     std::vector<FuncParam> params;
+    bool lights = false; // runs an illuminance loop (diffuse(), …): not callable inside one
 };
 
 class Generator {
@@ -97,6 +98,8 @@ public:
     void escape_stmt();
     void call_stmt();
     void observe_stmt();
+    void illuminance_stmt(int depth);
+    void lightsource_stmt();
 
     // ---- program structure (generator.cpp) ----
     void parameters();
@@ -137,6 +140,9 @@ public:
     int loop_depth_ = 0;              // loops around this point within the current body
     int statements_left_ = 0;
     bool in_function_ = false;        // inside a user function's body
+    bool in_illuminance_ = false;     // inside an illuminance body (no nesting, no return)
+    bool lights_used_ = false;        // the function being generated runs an illuminance loop
+    bool callable_here(const FuncInfo& f) const { return !(in_illuminance_ && f.lights); }
     Ty function_result_ = Ty::Bool;   // its return type (Bool: void)
     std::string shader_name_;
 };

@@ -3,6 +3,8 @@
 // continue N, return, calls with output arguments, and stores that make values observable.
 #include "tests/randgen/gen_impl.h"
 
+#include <tuple>
+
 namespace sljit::randgen {
 
 void Generator::line(const std::string& text) {
@@ -44,7 +46,11 @@ void Generator::block(int depth, int count) {
 void Generator::statement(int depth) {
     --statements_left_;
     bool nest = depth < options_.max_nesting && statements_left_ > 2;
-    switch (rng_.weighted({40, 6, nest ? 14 : 0, nest ? 10 : 0, 5, 6, in_function_ ? 0 : 8, nest ? 3 : 0})) {
+    // The weights of illuminance and lightsource() are 0 without lights, so such programs
+    // draw the same random numbers as before lights existed.
+    bool lit = options_.lights && !in_illuminance_;
+    switch (rng_.weighted({40, 6, nest ? 14 : 0, nest ? 10 : 0, 5, 6, in_function_ ? 0 : 8, nest ? 3 : 0,
+                           lit && nest && !in_function_ ? 7 : 0, in_illuminance_ ? 4 : 0})) {
     case 0: assign_stmt(); break;
     case 1: component_stmt(); break;
     case 2: if_stmt(depth); break;
@@ -52,7 +58,9 @@ void Generator::statement(int depth) {
     case 4: escape_stmt(); break;
     case 5: call_stmt(); break;
     case 6: observe_stmt(); break;
-    default: {
+    case 8: illuminance_stmt(depth); break;
+    case 9: lightsource_stmt(); break;
+    case 7: {
         line("{");
         ++indent_;
         push_scope();
@@ -227,6 +235,7 @@ void Generator::escape_stmt() {
         if (n > 1 || rng_.chance(0.3)) text += " " + std::to_string(n);
         text += ";";
     } else {
+        if (in_illuminance_) return; // the body of a lighting loop does not return
         if (!rng_.chance(in_function_ ? 0.5 : 0.25)) return; // returns stay rare in the shader
         text = function_result_ == Ty::Bool || !in_function_
                    ? "return;"
@@ -239,10 +248,11 @@ void Generator::escape_stmt() {
 void Generator::call_stmt() {
     std::vector<const FuncInfo*> voids;
     for (const FuncInfo& f : functions_)
-        if (f.result == Ty::Bool) voids.push_back(&f);
+        if (f.result == Ty::Bool && callable_here(f)) voids.push_back(&f);
     int depth = options_.expr_depth - 1;
     if (!voids.empty() && rng_.chance(0.6)) {
         const FuncInfo& fn = *rng_.pick(voids);
+        lights_used_ = lights_used_ || fn.lights;
         std::string text = fn.name + "(";
         std::vector<std::string> used; // no variable passed twice as an output
         for (size_t i = 0; i < fn.params.size(); ++i) {
@@ -274,6 +284,59 @@ void Generator::call_stmt() {
     const Var* t = store_target(Ty::Vector, true);
     if (r && t && r != t && rng_.chance(0.5)) text += ", " + r->name + ", " + t->name;
     line(text + ");");
+}
+
+// illuminance([category,] position [, axis, angle]) { … }: the body sees L (surface to
+// light) and Cl. It is varying control flow (each light lights its own lanes), and break or
+// continue may not leave it, so the loops around it are out of reach inside.
+void Generator::illuminance_stmt(int depth) {
+    int d = options_.expr_depth - 1;
+    std::string args;
+    if (rng_.chance(0.3)) // the harness's lights have categories "key", "spot,key", "fill"
+        args = "\"" + std::string(rng_.pick({"key", "spot", "fill", "-spot", "key,fill", "-key", "nosuch"})) + "\", ";
+    args += rng_.chance(0.7) ? std::string("P") : "P + " + tame(gen_triple(Ty::Vector, d, false), 0.25).text;
+    if (rng_.chance(0.7)) {
+        std::string axis = rng_.chance(0.6) ? std::string("N") : tame(gen_triple(Ty::Normal, d, false), 2).text;
+        std::string angle = rng_.chance(0.5) ? std::string("PI / 2") : constant_float(0.3, 3.1).text;
+        args += ", " + axis + ", " + angle;
+    }
+    line("illuminance (" + args + ") {");
+    ++indent_;
+    push_scope();
+    for (auto [name, ty, bound] : {std::tuple{"L", Ty::Vector, 4.0}, std::tuple{"Cl", Ty::Color, kLightBound}}) {
+        Var v{name, ty};
+        v.writable = false;
+        v.is_global = true;
+        v.bound = bound;
+        declare(v);
+    }
+    ++varying_if_depth_;
+    int saved_loops = loop_depth_;
+    loop_depth_ = 0;
+    in_illuminance_ = true;
+    block(depth + 1, rng_.between(1, 4));
+    in_illuminance_ = false;
+    loop_depth_ = saved_loops;
+    --varying_if_depth_;
+    pop_scope();
+    --indent_;
+    line("}");
+}
+
+// lightsource("name", v) inside illuminance: the light's parameter when it has one of that
+// name (and v is then set), else 0 and v unchanged. The harness's values are in [0, 1].
+void Generator::lightsource_stmt() {
+    const Var* v = store_target(Ty::Float, true);
+    if (!v) return;
+    std::string name = rng_.pick({"__nondiffuse", "__nonspecular", "intensity", "coneangle", "nosuch"});
+    if (rng_.chance(0.5)) {
+        line("lightsource(\"" + name + "\", " + v->name + ");");
+        return;
+    }
+    const Var* target = store_target(Ty::Color, true);
+    if (!target) return;
+    line("if (lightsource(\"" + name + "\", " + v->name + ") != 0) " + target->name + " += 0.5 * (Cl * " +
+         v->name + " - " + target->name + ");");
 }
 
 // Moves an output (a shader output parameter, Ci, Oi, or P and N, which a surface may

@@ -39,7 +39,8 @@ Generator::Generator(const GenOptions& options) : options_(options), rng_(option
 
 std::string Generator::run() {
     shader_name_ = "rand" + std::to_string(options_.seed);
-    line("/* sljit_randgen seed " + std::to_string(options_.seed) + " (tests/randgen) */");
+    line("/* sljit_randgen seed " + std::to_string(options_.seed) + " (tests/randgen)" +
+         (options_.lights ? std::string(", ") + kLitMarker : std::string()) + " */");
     push_scope();
     for (const GlobalSpec& g : kGlobals) {
         Var v{g.name, g.ty};
@@ -175,6 +176,8 @@ void Generator::user_function(bool nested) {
     int saved_left = statements_left_, saved_loops = loop_depth_, saved_ifs = varying_if_depth_;
     bool saved_in = in_function_;
     Ty saved_result = function_result_;
+    bool saved_lights = lights_used_;
+    lights_used_ = false;
     in_function_ = true;
     function_result_ = info.result;
     loop_depth_ = varying_if_depth_ = 0;
@@ -186,6 +189,8 @@ void Generator::user_function(bool nested) {
         line("return " + tame(gen(info.result, options_.expr_depth, false), kVarBound).text + ";");
     --indent_;
     line("}");
+    info.lights = lights_used_;
+    lights_used_ = saved_lights;
     statements_left_ = saved_left;
     loop_depth_ = saved_loops;
     varying_if_depth_ = saved_ifs;

@@ -14,7 +14,26 @@ struct GenOptions {
     int expr_depth = 3;     // operator nesting of an expression
     int functions = 2;      // user functions at file scope
     int nested_functions = 1; // functions defined inside the shader, reaching it by extern
+    // illuminance loops (every form, categories, lightsource()) and the lighting shadeops
+    // with the harness's lights (differential.h kHarnessLights); off, the lighting
+    // shadeops still appear and see no lights.
+    bool lights = false;
 };
+
+// The light bound: the harness's lights together give every Cl component at most this, so
+// diffuse(), specular(), phong() and ambient() do too.
+constexpr double kLightBound = 4;
+
+// Which seeds' programs are lit (GenOptions::lights): every other one, so the
+// programs of odd seeds are those of before lights existed.
+inline bool lit_seed(uint64_t seed) { return seed % 2 == 0; }
+
+// The first line of a lit program says so; the harness (DiffOptions::lights) must then run
+// it with its lights, wherever the text comes from (a file, a minimized failure).
+constexpr const char* kLitMarker = "lit by the harness's lights";
+inline bool is_lit_program(const std::string& source) {
+    return source.substr(0, source.find('\n')).find(kLitMarker) != std::string::npos;
+}
 
 // The shader's text. The shader is named `rand<seed>`; it writes Ci, Oi and its output
 // parameters (whose names start with `out_`) so every computed value can be observed.

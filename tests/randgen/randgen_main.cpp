@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
         }
         DiffOptions all;
         all.compare_unoptimized = true;
+        all.lights = is_lit_program(text.str());
         DiffResult r = run_differential(text.str(), all);
         for (const std::string& p : r.problems) std::printf("%s\n", p.c_str());
         for (const std::string& e : r.ill_examples) std::printf("ill-conditioned: %s\n", e.c_str());
@@ -107,10 +108,13 @@ int main(int argc, char** argv) {
     if (do_print) {
         GenOptions g;
         g.seed = print;
+        g.lights = lit_seed(print);
         std::string source = generate_shader(g);
         if (explain) // the smallest program that still has ill-conditioned lanes
             source = minimize(source, [](const std::string& candidate) {
-                DiffResult r = run_differential(candidate, DiffOptions{});
+                DiffOptions o;
+                o.lights = is_lit_program(candidate);
+                DiffResult r = run_differential(candidate, o);
                 return r.compiled && r.ill_conditioned > 0;
             });
         std::fputs(source.c_str(), stdout);
@@ -127,6 +131,7 @@ int main(int argc, char** argv) {
     for (; elapsed() < double(seconds) && (count == 0 || programs < count); ++seed, ++programs) {
         GenOptions g;
         g.seed = seed;
+        g.lights = options.lights = lit_seed(seed);
         if (statements) g.statements = int(statements);
         std::string source = generate_shader(g);
         options.compare_unoptimized = seed % 4 == 0;

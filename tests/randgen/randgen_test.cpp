@@ -33,6 +33,7 @@ TEST(RandgenGenerator, CoversTheLanguage) {
     for (uint64_t seed = 1; seed <= 40; ++seed) {
         GenOptions g;
         g.seed = seed;
+        g.lights = lit_seed(seed);
         all += generate_shader(g);
     }
     for (const char* form :
@@ -40,7 +41,8 @@ TEST(RandgenGenerator, CoversTheLanguage) {
           "varying ", " ? ", " ^ ", " . ", "&&", "||", "!", "+=", "-=", "*=", "/=", "setcomp(",
           "comp(", "xcomp(", "setxcomp(", "point \"", "color \"", "matrix (", "spline(", "noise(",
           "pnoise(", "cellnoise(", "random()", "smoothstep(", "filterstep(", "mix(", "clamp(",
-          "transform(", "ctransform(", "fresnel(", "[", "mod(", "pow("}) {
+          "transform(", "ctransform(", "fresnel(", "[", "mod(", "pow(", "illuminance (P)",
+          "illuminance (P, ", "illuminance (\"", "lightsource(", "diffuse(", "specular(", "ambient()"}) {
         EXPECT_NE(all.find(form), std::string::npos) << "no program uses " << form;
     }
 }
@@ -55,6 +57,7 @@ TEST_P(RandgenChunk, AllBackendsAgree) {
     for (uint64_t k = 0; k < kSeedsPerChunk; ++k) {
         GenOptions g;
         g.seed = GetParam() * kSeedsPerChunk + k + 1;
+        g.lights = options.lights = lit_seed(g.seed);
         std::string source = generate_shader(g);
         options.compare_unoptimized = g.seed % 4 == 0;
         DiffResult r = run_differential(source, options);
@@ -92,6 +95,27 @@ TEST(RandgenHarness, ReportsACompileError) {
 // cellnoise of a coordinate scaled far up changes cell under a 1e-6 nudge: on the left
 // of the grid those lanes are set aside as ill-conditioned instead of failing the float
 // comparison; the right is smooth and compared.
+// Every form of illuminance over the harness's lights, with categories and lightsource():
+// the float interpreter agrees with the double one, and each JIT target with it.
+TEST(RandgenHarness, RunsALitProgram) {
+    DiffOptions lit;
+    lit.lights = true;
+    DiffResult r = run_differential(
+        "surface lit(output varying float out_f = 0) {\n"
+        "    normal Nf = faceforward(normalize(N), I);\n"
+        "    color c = 0;\n"
+        "    illuminance (P) c += Cl;\n"
+        "    illuminance (\"key\", P, Nf, PI / 2) { c += Cl * (normalize(L) . Nf); lightsource(\"__nondiffuse\", out_f); }\n"
+        "    illuminance (\"-spot\", P + 0.1 * Nf, Nf, 0.7) if (s > 0.5) c += 0.5 * Cl;\n"
+        "    Ci = c + diffuse(Nf) + specular(Nf, -normalize(I), 0.2) + ambient();\n"
+        "}", lit);
+    EXPECT_TRUE(r.compiled);
+    std::string problems;
+    for (const std::string& p : r.problems) problems += "\n  " + p;
+    EXPECT_TRUE(r.problems.empty()) << problems;
+    EXPECT_LT(r.ill_conditioned, r.lanes);
+}
+
 TEST(RandgenHarness, SetsAsideIllConditionedLanes) {
     DiffResult r = run_differential(
         "surface chaos() { Ci = s < 0.3 ? color cellnoise(P * 1e6) : color (s); }", {});
