@@ -78,7 +78,7 @@ private:
     // ----- regions, definitions and visibility
 
     void region(const Region& r) {
-        std::vector<ValueId> defs;
+        size_t mark = defs_.size();
         for (size_t k = 0; k < r.insts.size(); ++k) {
             const Inst& i = r.insts[k];
             if (i.info().terminator && k + 1 != r.insts.size())
@@ -86,10 +86,11 @@ private:
             inst(i);
             if (i.has_result() && i.result < fn_.next_value && !visible_[i.result]) {
                 visible_[i.result] = 1;
-                defs.push_back(i.result);
+                defs_.push_back(i.result);
             }
         }
-        for (ValueId v : defs) visible_[v] = 0;
+        for (size_t k = mark; k < defs_.size(); ++k) visible_[defs_[k]] = 0;
+        defs_.resize(mark);
     }
 
     bool operand_ok(const Inst& i, ValueId v) {
@@ -572,6 +573,7 @@ private:
     std::vector<std::string> errors_;
     std::vector<Type> types_;
     std::vector<uint8_t> defined_, visible_, exists_;
+    std::vector<ValueId> defs_; // values each open region defined, innermost last
     std::vector<Ctx> ctx_;
     bool in_init_ = false;
 };
