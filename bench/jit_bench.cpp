@@ -68,6 +68,10 @@ void shade(benchmark::State& state, const std::string& path, int backend) {
 const std::string kPlastic = kDir + "/shadeops/shaders/plastic.sl";
 const std::string kMarble = kDir + "/tests/shaders/classic/marble.sl";
 const std::string kPattern = kDir + "/tests/shaders/examples/pattern.sl";
+// Issue 5's race workloads: noise, pnoise and cellnoise kernels behind short shaders.
+const std::string kFbmSpline = kDir + "/bench/shaders/race/fbm_spline.sl";
+const std::string kFbmPnoise = kDir + "/bench/shaders/race/fbm_pnoise.sl";
+const std::string kCellTiles = kDir + "/bench/shaders/race/cell_tiles.sl";
 
 } // namespace
 
@@ -84,3 +88,9 @@ BENCHMARK_CAPTURE(shade, marble_avx512, kMarble, int(Target::Avx512))->Unit(benc
 BENCHMARK_CAPTURE(shade, pattern_interp, kPattern, -1)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(shade, pattern_avx2, kPattern, int(Target::Avx2))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(shade, pattern_avx512, kPattern, int(Target::Avx512))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(shade, fbm_spline_avx2, kFbmSpline, int(Target::Avx2))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(shade, fbm_spline_avx512, kFbmSpline, int(Target::Avx512))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(shade, fbm_pnoise_avx2, kFbmPnoise, int(Target::Avx2))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(shade, fbm_pnoise_avx512, kFbmPnoise, int(Target::Avx512))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(shade, cell_tiles_avx2, kCellTiles, int(Target::Avx2))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(shade, cell_tiles_avx512, kCellTiles, int(Target::Avx512))->Unit(benchmark::kMillisecond);
