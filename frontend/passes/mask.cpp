@@ -27,7 +27,7 @@ struct LoopSlots {
 
 class Masker {
 public:
-    explicit Masker(Function& fn) : fn_(fn), orig_(fn) {
+    explicit Masker(Function& fn) : fn_(fn), orig_(detach_body(fn)) {
         types_ = value_types(orig_);
         d_ = analyze_divergence(orig_, types_);
         find_continue_targets();
@@ -55,6 +55,16 @@ public:
     }
 
 private:
+    // The function as lowering starts: the body, rebuilt from scratch, moves out of fn;
+    // the slots (and their small initializers) are copied.
+    static Function detach_body(Function& fn) {
+        Region body = std::move(fn.body);
+        fn.body = Region{};
+        Function orig = fn;
+        orig.body = std::move(body);
+        return orig;
+    }
+
     // ----- emission helpers
 
     ValueId emit(Region& out, Opcode op, Type t, OperandList ops) {
