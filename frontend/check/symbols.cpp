@@ -3,6 +3,7 @@
 
 #include "shadeops/builtins.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -33,10 +34,19 @@ Symbol* Scope::find_local_variable(const std::string& name) {
     return it == variables_.end() ? nullptr : it->second;
 }
 
+// An inner function hides an outer one of the same signature (ARMan's locillum.h nests a
+// float sqr(float) in a function while patterns.h defines one at file scope).
 void Scope::collect_functions(const std::string& name, std::vector<Overload*>& out) const {
+    size_t first = out.size();
     for (const Scope* s = this; s; s = s->parent_) {
         auto it = s->functions_.find(name);
-        if (it != s->functions_.end()) out.insert(out.end(), it->second.begin(), it->second.end());
+        if (it == s->functions_.end()) continue;
+        size_t inner_end = out.size();
+        for (Overload* o : it->second) {
+            bool hidden = std::any_of(out.begin() + first, out.begin() + inner_end,
+                                      [o](const Overload* in) { return in->mangled == o->mangled; });
+            if (!hidden) out.push_back(o);
+        }
     }
 }
 
