@@ -99,7 +99,11 @@ template <int kBit> HWY_INLINE VU sign_of_bit(VU h) {
 // instruction.
 template <int kBit> HWY_INLINE VF select_on_bit(VU h, VF yes, VF no) {
 #if HWY_TARGET == HWY_AVX2
-    return hn::IfNegativeThenElse(hn::BitCast(DF(), hn::ShiftLeft<31 - kBit>(h)), yes, no);
+    VF r = hn::IfNegativeThenElse(hn::BitCast(DF(), hn::ShiftLeft<31 - kBit>(h)), yes, no);
+    // GCC merges nested selects into compares and mask logic (about five instructions where
+    // one blend does); an empty asm hides that the result is a select.
+    asm("" : "+x"(r.raw));
+    return r;
 #else
     return hn::IfThenElse(to_float_mask(hn::TestBit(h, splat_u32(1u << kBit))), yes, no);
 #endif
