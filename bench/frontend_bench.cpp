@@ -17,14 +17,17 @@ std::string read(const std::string& path) {
     return s.str();
 }
 
-void compile(benchmark::State& state, const std::string& path, bool lower) {
+enum class Stage { Check, Lower, Optimize }; // how far a compile goes
+
+void compile(benchmark::State& state, const std::string& path, Stage stage) {
     std::string text = read(path);
     if (text.empty()) {
         state.SkipWithError(("cannot read " + path).c_str());
         return;
     }
     sljit::CompileOptions opts;
-    opts.lower = lower;
+    opts.lower = stage != Stage::Check;
+    opts.optimize = stage == Stage::Optimize;
     opts.verify = false;
     size_t dir = path.find_last_of('/');
     opts.preprocess.include_dirs.push_back(path.substr(0, dir));
@@ -42,15 +45,18 @@ const std::string kDir = SLJIT_SOURCE_DIR;
 
 } // namespace
 
-// The fixed cost of a compile: the prelude and the setup, nothing else.
-BENCHMARK_CAPTURE(compile, to_ir_empty, kDir + "/bench/shaders/empty.sl", true)
+// The fixed cost of a compile: the setup, nothing else (the prelude is built once).
+BENCHMARK_CAPTURE(compile, to_ir_empty, kDir + "/bench/shaders/empty.sl", Stage::Optimize)
     ->Unit(benchmark::kMicrosecond);
-// A 100-line shader in the style of the classic collections (bench/shaders/frontend100.sl).
-BENCHMARK_CAPTURE(compile, check_100_lines, kDir + "/bench/shaders/frontend100.sl", false)
+// A 100-line shader in the style of the classic collections (bench/shaders/frontend100.sl):
+// checked only, lowered without the IR passes, and the whole way.
+BENCHMARK_CAPTURE(compile, check_100_lines, kDir + "/bench/shaders/frontend100.sl", Stage::Check)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(compile, to_ir_100_lines, kDir + "/bench/shaders/frontend100.sl", true)
+BENCHMARK_CAPTURE(compile, lower_100_lines, kDir + "/bench/shaders/frontend100.sl", Stage::Lower)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(compile, to_ir_plastic, kDir + "/shadeops/shaders/plastic.sl", true)
+BENCHMARK_CAPTURE(compile, to_ir_100_lines, kDir + "/bench/shaders/frontend100.sl", Stage::Optimize)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(compile, to_ir_plastic, kDir + "/shadeops/shaders/plastic.sl", Stage::Optimize)
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
