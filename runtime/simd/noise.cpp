@@ -6,6 +6,8 @@
 #include "runtime/simd/lattice.h"
 #include "runtime/simd/periodic_lattice.h"
 
+#include <utility>
+
 namespace sljit::rt::HWY_NAMESPACE {
 namespace {
 
@@ -167,6 +169,25 @@ template <Precision P> HWY_INLINE VF lerp(VF t, VF a, VF b) {
     return a + t * (b - a);
 }
 
+// value[k] = lerp(w, value[2k], value[2k + 1]) for k = 0, 1, … in order (each write lands
+// below the pairs still to be read).
+template <Precision P, size_t N, size_t... K>
+HWY_INLINE void lerp_pairs(VF w, VF (&value)[N], std::index_sequence<K...>) {
+    ((value[K] = lerp<P>(w, value[2 * K], value[2 * K + 1])), ...);
+}
+
+// The corner values lerped pairwise along dimension Dim, then Dim + 1, … (value[0] is the
+// result). Expanded at compile time, not as a loop: GCC unrolls a loop with this bound only
+// after it has decided to keep `value` in memory.
+template <int D, int Dim, Precision P>
+HWY_INLINE void lerp_levels(const Corners<D>& c, VF (&value)[1 << D]) {
+    if constexpr (Dim < D) {
+        constexpr size_t kPairs = size_t(1) << (D - Dim - 1);
+        lerp_pairs<P>(fade<P>(c.frac[Dim]), value, std::make_index_sequence<kPairs>());
+        lerp_levels<D, Dim + 1, P>(c, value);
+    }
+}
+
 // One evaluation: the corner hashes share their prefixes (x-level hashes are computed once
 // per pair of corners), then the corner values are lerped along x, y, z, w.
 // The loops below are over compile-time counts; they are unrolled so the corner arrays
@@ -197,14 +218,7 @@ template <int D, Precision P> HWY_INLINE VF gradient_noise(const Corners<D>& c, 
             offset[d] = ((k >> d) & 1) ? above[d] : below[d];
         value[k] = gradient_dot<D>(h[k], offset);
     }
-#pragma GCC unroll 4
-    for (int d = 0; d < D; ++d) {
-        VF w = fade<P>(c.frac[d]);
-        // No unroll pragma here: unoptimised (asan) builds warn that they ignore it, and at
-        // -O2 the constant trip count unrolls by itself.
-        for (int k = 0; k < (1 << (D - d - 1)); ++k)
-            value[k] = lerp<P>(w, value[2 * k], value[2 * k + 1]);
-    }
+    lerp_levels<D, 0, P>(c, value);
     VF result = P == Precision::Fast ? hn::MulAdd(splat(kHalfRange[D]), value[0], splat(0.5f))
                                      : splat(0.5f) + splat(kHalfRange[D]) * value[0];
     return clamp(result, splat(0.0f), splat(1.0f));
