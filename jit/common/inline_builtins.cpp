@@ -9,6 +9,7 @@
 #include "runtime/ref/trig.h"
 #include "runtime/ref/types.h"
 
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -131,21 +132,56 @@ template <float (*Wide)(float)> void wide_trig_lanes(const float* in, float* out
         if (ref::trig_needs_wide(in[i])) out[i] = Wide(in[i]);
 }
 
-// sin or cos: trig.h's fast path on every lane; when a lane needs the wide path, x and the
-// fast results go to scratch and a C++ call fills in those lanes.
-Vec inline_trig(VectorOps& ops, int32_t scratch, Vec x, bool cosine) {
+// sin, cos and tan of one operand share trig.h's reduction.
+enum Trig { kSin, kCos, kTan, kTrigCount };
+using TrigSet = std::array<bool, kTrigCount>;
+using TrigResults = std::array<Vec, kTrigCount>;
+
+// The Trig of an unmasked trigonometric call, or -1.
+int trig_of(const ir::Inst& inst) {
+    if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || inst.mask != ir::kNoValue) return -1;
+    if (inst.name == "sin.f.f") return kSin;
+    if (inst.name == "cos.f.f") return kCos;
+    if (inst.name == "tan.f.f") return kTan;
+    return -1;
+}
+
+// The region whose instruction list holds inst, or null.
+const ir::Region* region_of(const ir::Region& r, const ir::Inst* inst) {
+    for (const ir::Inst& i : r.insts)
+        if (&i == inst) return &r;
+    for (const ir::Inst& i : r.insts)
+        for (const ir::Region& sub : i.regions)
+            if (const ir::Region* found = region_of(sub, inst)) return found;
+    return nullptr;
+}
+
+// trig.h's fast path for each wanted function on every lane; when a lane needs the wide path,
+// x and the fast results go to scratch and C++ calls fill in those lanes.
+TrigResults inline_trig(VectorOps& ops, int32_t scratch, Vec x, const TrigSet& wanted) {
+    static constexpr CountedKernelFn kWide[kTrigCount] = {&wide_trig_lanes<&ref::sin_wide>,
+                                                          &wide_trig_lanes<&ref::cos_wide>,
+                                                          &wide_trig_lanes<&ref::tan_wide>};
     InlineMath m(ops);
-    Vec fast = cosine ? ref::cos_fast(m, x) : ref::sin_fast(m, x);
-    Mask in_range = ops.compare(CmpOp::Le, m.abs(x), m.k(ref::kTrigFastLimit)); // false for NaN
-    const int32_t out = scratch + ops.width() * 4;
-    ops.store(out, fast);
+    Vec ax = m.abs(x);
+    const ref::TrigParts<InlineMath> parts = ref::trig_reduce(m, ax);
+    TrigResults r;
+    if (wanted[kSin]) r[kSin] = ref::sin_from(m, x, ax, parts);
+    if (wanted[kCos]) r[kCos] = ref::cos_from(m, parts);
+    if (wanted[kTan]) r[kTan] = ref::tan_from(m, x, ax, parts);
+    Mask in_range = ops.compare(CmpOp::Le, ax, m.k(ref::kTrigFastLimit)); // false for NaN
+    const int32_t lane = ops.width() * 4;
+    for (int f = 0; f < kTrigCount; ++f)
+        if (wanted[size_t(f)]) ops.store(scratch + (1 + f) * lane, r[size_t(f)]);
     Label done = ops.new_label();
     ops.branch_if_none(ops.mask_not(in_range), done);
     ops.store(scratch, x);
-    ops.call_counted_kernel(cosine ? &wide_trig_lanes<&ref::cos_wide> : &wide_trig_lanes<&ref::sin_wide>, scratch,
-                            out, uint32_t(ops.width()));
+    for (int f = 0; f < kTrigCount; ++f)
+        if (wanted[size_t(f)]) ops.call_counted_kernel(kWide[f], scratch, scratch + (1 + f) * lane, uint32_t(ops.width()));
     ops.bind(done);
-    return ops.load(out);
+    for (int f = 0; f < kTrigCount; ++f)
+        if (wanted[size_t(f)]) r[size_t(f)] = ops.load(scratch + (1 + f) * lane);
+    return r;
 }
 
 } // namespace
@@ -169,7 +205,24 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
     // A shader runs alone, a group of one without lights (call_fallback.cpp GroupOfOne): the
     // sum of the ambient lights is black. Light groups will replace this with their lights.
     if (name == "__ambientlights.c.") return three({m.k(0), m.k(0), m.k(0)});
-    if (name == "sin.f.f" || name == "cos.f.f") return one(inline_trig(ops_, layout_.scratch, f(0), name[0] == 'c'));
+    if (trig_of(inst) >= 0) {
+        // The trigonometric calls on this operand in this region (the derivatives pass pairs
+        // sin with cos): the first computes them all, and the region lowers it before the
+        // others, on every pass over the region.
+        const ir::Region* region = region_of(fn_.body, &inst);
+        for (size_t s = 0; s < fn_.slots.size() && !region; ++s) region = region_of(fn_.slots[s].init, &inst);
+        std::vector<const ir::Inst*> group;
+        if (region)
+            for (const ir::Inst& i : region->insts)
+                if (trig_of(i) >= 0 && i.ops[0] == inst.ops[0]) group.push_back(&i);
+        if (group.empty()) group.push_back(&inst);
+        if (group.front() != &inst) return true;
+        TrigSet wanted{};
+        for (const ir::Inst* g : group) wanted[size_t(trig_of(*g))] = true;
+        const TrigResults r = inline_trig(ops_, layout_.scratch, f(0), wanted);
+        for (const ir::Inst* g : group) set_vecs(*g, {r[size_t(trig_of(*g))]});
+        return true;
+    }
     if (name == "abs.f.f") return one(ops_.unary(UnaryOp::Abs, f(0)));
     if (name == "floor.f.f") return one(ops_.unary(UnaryOp::Floor, f(0)));
     if (name == "ceil.f.f") return one(ops_.unary(UnaryOp::Ceil, f(0)));

@@ -43,16 +43,17 @@ template <typename T> void add_math_builtins(BuiltinTable<T>& t) {
     constexpr T kPi = std::numbers::pi_v<T>;
     unary(t, "radians.f.f", [kPi](T x) { return x * (kPi / T(180)); });
     unary(t, "degrees.f.f", [kPi](T x) { return x * (T(180) / kPi); });
-    // Float runs sljit's own sin and cos (runtime/ref/trig.h), which the JIT reproduces bit
-    // for bit; double keeps the library's, the accuracy reference.
+    // Float runs sljit's own sin, cos and tan (runtime/ref/trig.h), which the JIT reproduces
+    // bit for bit; double keeps the library's, the accuracy reference.
     if constexpr (std::is_same_v<T, float>) {
         unary(t, "sin.f.f", [](T x) { return ref::sin_f(x); });
         unary(t, "cos.f.f", [](T x) { return ref::cos_f(x); });
+        unary(t, "tan.f.f", [](T x) { return ref::tan_f(x); });
     } else {
         unary(t, "sin.f.f", [](T x) { return std::sin(x); });
         unary(t, "cos.f.f", [](T x) { return std::cos(x); });
+        unary(t, "tan.f.f", [](T x) { return std::tan(x); });
     }
-    unary(t, "tan.f.f", [](T x) { return std::tan(x); });
     unary(t, "asin.f.f", [](T x) { return ref::safe_asin(x); });
     unary(t, "acos.f.f", [](T x) { return ref::safe_acos(x); });
     unary(t, "atan.f.f", [](T x) { return std::atan(x); });

@@ -47,8 +47,9 @@ const char* const kShaders[] = {
     "surface directions() { Ci = color normalize(P); Oi = color faceforward(N, I); }",
     "surface more_directions() { Ci = color reflect(I, N); Oi = color faceforward(N, I, P); }",
     "surface triples() { Ci = clamp(color(s, t, u), color(0), color(1)); Oi = mix(color(s), color(t), color(u, s, t)); }",
-    // sin and cos: the fast path, and the wide lanes (huge, ±inf, NaN) among them.
+    // sin, cos and tan: the fast path, and the wide lanes (huge, ±inf, NaN) among them.
     "surface trig() { Ci = color(sin(s), cos(s), sin(u)); Oi = color(cos(u), sin(t * 1e-3), cos(t * 1e4)); }",
+    "surface tangent() { Ci = color(tan(s), tan(u), tan(t * 1e-3)); Oi = color(tan(t * 1e4), tan(1.5707964), 0); }",
     // filterstep: each filter inline (the default is Catmull-Rom), with and without a width,
     // widths of zero, below the bound, infinite and NaN included.
     R"(surface fsteps() {
@@ -71,7 +72,7 @@ TEST_P(InlineBuiltinsTest, BitExactOnEdgeInputs) {
     }
 }
 
-// sin and cos over a sweep of arguments, blocks mixing both paths: near multiples of π/2
+// sin, cos and tan over a sweep of arguments, blocks mixing both paths: near multiples of π/2
 // (where the reduction cancels), around the fast path's limit, and across [-2e4, 2e4].
 TEST_P(InlineBuiltinsTest, TrigBitExactOverItsRange) {
     if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
@@ -86,7 +87,7 @@ TEST_P(InlineBuiltinsTest, TrigBitExactOverItsRange) {
     Batch batch(xs.size());
     auto& s = batch.add("s", 1);
     for (size_t i = 0; i < xs.size(); ++i) s.at(0, i) = xs[i];
-    ir::Function fn = compile_shader("surface sweep() { Ci = color(sin(s), cos(s), sin(-s)); Oi = cos(-s); }");
+    ir::Function fn = compile_shader("surface sweep() { Ci = color(sin(s), cos(s), sin(-s)); Oi = color(cos(-s), tan(s), tan(-s)); }");
     EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
 }
 

@@ -1,4 +1,4 @@
-// sljit's own float sine and cosine: one explicit algorithm, written once here as a template
+// sljit's own float sine, cosine and tangent: one explicit algorithm, written once here as a template
 // over the arithmetic it runs on, so that the scalar reference (trig.cpp, the float
 // interpreter's sin and cos) and the JIT's inline vector code (jit/common/inline_builtins.cpp)
 // perform the same IEEE float operations in the same order and get the same bits on every
@@ -17,8 +17,9 @@
 //
 // Error against the double library (trig_test.cpp): at most 1.25 ULP of the exact value for
 // |x| ≤ kTrigFastLimit (measured on every 61st float of the range, both signs: sin 1.237 ULP
-// at 8.6067, cos 1.245 ULP at 297.7; SLJIT_TRIG_EXHAUSTIVE=1 checks every float); beyond it,
-// the wide path is the correctly rounded value but for double rounding.
+// at 8.6067, cos 1.245 ULP at 297.7; SLJIT_TRIG_EXHAUSTIVE=1 checks every float), tan (their
+// quotient) at most 2.75 ULP (2.722 at 62.06); beyond it, the wide path is the correctly
+// rounded value but for double rounding.
 #pragma once
 
 namespace sljit::ref {
@@ -39,7 +40,7 @@ inline constexpr float kCosPoly[3] = {2.443315711809948e-5f, -1.388731625493765e
 
 // The arithmetic A provides, on values A::V and lane conditions A::M (a float and a bool for
 // the scalar reference, vector registers and masks for the JIT):
-//   k(c) constant; add, sub, mul; abs, neg (sign flip); floor, round_even (ties to even);
+//   k(c) constant; add, sub, mul, div; abs, neg (sign flip); floor, round_even (ties to even);
 //   lt, gt (IEEE: false with NaN); sel(m, a, b) = m ? a : b.
 template <class A> struct TrigParts {
     typename A::V sin_r, cos_r; // the polynomials at the reduced argument
@@ -75,11 +76,10 @@ template <class A> TrigParts<A> trig_reduce(A& a, typename A::V ax) {
     return {sin_r, cos_r, a.gt(bit0, a.k(0.0f)), a.gt(bit1, a.k(0.0f))};
 }
 
-// Valid where |x| ≤ kTrigFastLimit; other lanes get an unspecified value.
-template <class A> typename A::V sin_fast(A& a, typename A::V x) {
+// Each function from the parts of ax = |x|, so that sin, cos and tan of one argument can
+// share one reduction. Valid where |x| ≤ kTrigFastLimit; other lanes get an unspecified value.
+template <class A> typename A::V sin_from(A& a, typename A::V x, typename A::V ax, const TrigParts<A>& p) {
     using V = typename A::V;
-    V ax = a.abs(x);
-    TrigParts<A> p = trig_reduce(a, ax);
     // Quadrants 0..3 of |x|: s, c, -s, -c; sin is odd, and x itself below the identity bound
     // (which also keeps the sign of a zero).
     V s = a.sel(p.odd, p.cos_r, p.sin_r);
@@ -88,22 +88,31 @@ template <class A> typename A::V sin_fast(A& a, typename A::V x) {
     return a.sel(a.lt(ax, a.k(kSinIdentityBelow)), x, s);
 }
 
-template <class A> typename A::V cos_fast(A& a, typename A::V x) {
+template <class A> typename A::V cos_from(A& a, const TrigParts<A>& p) {
     using V = typename A::V;
-    TrigParts<A> p = trig_reduce(a, a.abs(x));
     // Quadrants 0..3: c, -s, -c, s.
     V c = a.sel(p.odd, a.neg(p.sin_r), p.cos_r);
     return a.sel(p.upper, a.neg(c), c);
 }
 
-// The lanes sin_fast and cos_fast do not cover: |x| > kTrigFastLimit, ±inf, NaN.
+// tan = sin/cos of the reduced argument, -cos/sin in odd quadrants (its period is π); odd.
+template <class A> typename A::V tan_from(A& a, typename A::V x, typename A::V ax, const TrigParts<A>& p) {
+    using V = typename A::V;
+    V t = a.sel(p.odd, a.neg(a.div(p.cos_r, p.sin_r)), a.div(p.sin_r, p.cos_r));
+    t = a.sel(a.lt(x, a.k(0.0f)), a.neg(t), t);
+    return a.sel(a.lt(ax, a.k(kSinIdentityBelow)), x, t); // x³/3 is below half an ULP there
+}
+
+// The lanes the fast path does not cover: |x| > kTrigFastLimit, ±inf, NaN.
 inline bool trig_needs_wide(float x) { return !(x <= kTrigFastLimit && x >= -kTrigFastLimit); }
 // The double library's sine and cosine rounded to float, for those lanes.
 float sin_wide(float x);
 float cos_wide(float x);
+float tan_wide(float x);
 
-// sljit's float sin and cos: the fast path, or the wide one beyond its range.
+// sljit's float sin, cos and tan: the fast path, or the wide one beyond its range.
 float sin_f(float x);
 float cos_f(float x);
+float tan_f(float x);
 
 } // namespace sljit::ref

@@ -1,4 +1,4 @@
-// sljit's float sin and cos (trig.h) against the double library: the error bound over the
+// sljit's float sin, cos and tan (trig.h) against the double library: the error bound over the
 // fast path's whole range, the wide path beyond it, and the symmetries the algorithm keeps.
 #include "runtime/ref/trig.h"
 
@@ -13,9 +13,10 @@
 namespace sljit::ref {
 namespace {
 
-// trig.h's bound: the largest errors measured (every 61st float of the fast range) are
-// 1.2368 ULP (sin) and 1.2446 ULP (cos).
+// trig.h's bounds: the largest errors measured (every 61st float of the fast range) are
+// 1.2368 ULP (sin), 1.2446 ULP (cos) and 2.7216 ULP (tan, a quotient of the two).
 constexpr double kMaxUlp = 1.25;
+constexpr double kMaxTanUlp = 2.75;
 
 // The error of f in ULPs of the float binade of the exact (double) value.
 double ulp_error(float f, double exact) {
@@ -59,6 +60,12 @@ TEST(Trig, CosWithinItsBoundOverTheFastRange) {
     EXPECT_GT(w.ulp, 0.5) << "a float cosine is not correctly rounded everywhere: the sample is too thin";
 }
 
+TEST(Trig, TanWithinItsBoundOverTheFastRange) {
+    WorstCase w = worst_error(tan_f, [](double x) { return std::tan(x); }, sample_step());
+    EXPECT_LE(w.ulp, kMaxTanUlp) << "at " << w.at;
+    EXPECT_GT(w.ulp, 0.5) << "a float tangent is not correctly rounded everywhere: the sample is too thin";
+}
+
 // Near multiples of π/2 the reduced argument cancels to a few ULPs of x: the result's
 // relative error stays within the bound (the reduction carries π/2 to 57 bits).
 TEST(Trig, NearMultiplesOfHalfPi) {
@@ -67,6 +74,7 @@ TEST(Trig, NearMultiplesOfHalfPi) {
         for (float x : {std::nextafter(x0, 0.0f), x0, std::nextafter(x0, 2 * x0)}) {
             EXPECT_LE(ulp_error(sin_f(x), std::sin(double(x))), kMaxUlp) << x;
             EXPECT_LE(ulp_error(cos_f(x), std::cos(double(x))), kMaxUlp) << x;
+            EXPECT_LE(ulp_error(tan_f(x), std::tan(double(x))), kMaxTanUlp) << x;
         }
     }
 }
@@ -78,6 +86,7 @@ TEST(Trig, WidePathBeyondTheLimit) {
             EXPECT_TRUE(trig_needs_wide(y));
             EXPECT_EQ(sin_f(y), float(std::sin(double(y)))) << y;
             EXPECT_EQ(cos_f(y), float(std::cos(double(y)))) << y;
+            EXPECT_EQ(tan_f(y), float(std::tan(double(y)))) << y;
         }
     }
     EXPECT_FALSE(trig_needs_wide(kTrigFastLimit));
@@ -86,6 +95,7 @@ TEST(Trig, WidePathBeyondTheLimit) {
         EXPECT_TRUE(trig_needs_wide(x));
         EXPECT_TRUE(std::isnan(sin_f(x)));
         EXPECT_TRUE(std::isnan(cos_f(x)));
+        EXPECT_TRUE(std::isnan(tan_f(x)));
     }
 }
 
@@ -96,10 +106,12 @@ TEST(Trig, SymmetriesAndSmallArguments) {
         const float x = std::bit_cast<float>(bits);
         EXPECT_EQ(std::bit_cast<uint32_t>(sin_f(-x)), std::bit_cast<uint32_t>(-sin_f(x))) << x;
         EXPECT_EQ(std::bit_cast<uint32_t>(cos_f(-x)), std::bit_cast<uint32_t>(cos_f(x))) << x;
+        EXPECT_EQ(std::bit_cast<uint32_t>(tan_f(-x)), std::bit_cast<uint32_t>(-tan_f(x))) << x;
     }
     for (float x : {0.0f, -0.0f, 1e-45f, -1e-40f, 1e-20f, 0x1.fffffep-13f}) {
         EXPECT_EQ(std::bit_cast<uint32_t>(sin_f(x)), std::bit_cast<uint32_t>(x)) << x;
         EXPECT_EQ(cos_f(x), 1.0f) << x;
+        EXPECT_EQ(std::bit_cast<uint32_t>(tan_f(x)), std::bit_cast<uint32_t>(x)) << x;
     }
 }
 
