@@ -88,12 +88,28 @@ template <int D> HWY_INLINE Corners<D> periodic_corners(const float* in) {
     return c;
 }
 
-// Bit kBit of h moved to the sign bit, the other bits clear: xor it into a float to negate
-// where the bit is set (exact, as -x is).
-template <int kBit> HWY_INLINE VU sign_of_bit(VU h) {
+// x negated (exactly, as -x is) where bit kBit of h is set.
+template <int kBit> HWY_INLINE VF flip_sign_by_bit(VF x, VU h) {
     VU at_sign = hn::ShiftLeft<31 - kBit>(h);
-    if constexpr (kBit == 0) return at_sign; // the shift already cleared the rest
-    return hn::And(at_sign, splat_u32(0x80000000u));
+    if constexpr (kBit == 0) return flip_sign(x, at_sign); // the shift cleared the rest
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    // x ^ (at_sign & 0x80000000) as one vpternlogd (truth table 0x78), which Highway 1.0
+    // does not expose.
+    const __m512i bits = _mm512_ternarylogic_epi32(_mm512_castps_si512(x.raw), at_sign.raw,
+                                                   _mm512_set1_epi32(INT32_MIN), 0x78);
+    return VF{_mm512_castsi512_ps(bits)};
+#else
+    return flip_sign(x, hn::And(at_sign, splat_u32(0x80000000u)));
+#endif
+}
+
+// Where every bit of kBits is clear in h.
+template <uint32_t kBits> HWY_INLINE MF bits_clear(VU h) {
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    return MF{_mm512_testn_epi32_mask(h.raw, splat_u32(kBits).raw)}; // one vptestnmd
+#else
+    return to_float_mask(hn::And(h, splat_u32(kBits)) == hn::Zero(DU()));
+#endif
 }
 
 // Bit kBit of h ? yes : no. AVX2 has no mask registers and blendvps reads only the sign bit,
@@ -125,7 +141,7 @@ template <int D> HWY_INLINE VF gradient_dot(VU h, const VF (&d)[D]) {
         // bits 0 and 1 negate the first and second term.
         VF a = select_on_bit<2>(h, d[0] + d[0], d[0]);
         VF b = select_on_bit<2>(h, d[1], d[1] + d[1]);
-        return flip_sign(a, sign_of_bit<0>(h)) + flip_sign(b, sign_of_bit<1>(h));
+        return flip_sign_by_bit<0>(a, h) + flip_sign_by_bit<1>(b, h);
     } else if constexpr (D == 3) {
         // Perlin 2002: u = h < 8 ? x : y, v = h < 4 ? y : (h == 12 || h == 14 ? x : z), with h
         // its low four bits; bits 0 and 1 negate u and v.
@@ -136,11 +152,11 @@ template <int D> HWY_INLINE VF gradient_dot(VU h, const VF (&d)[D]) {
         VF v_bit2 = select_on_bit<3>(h, select_on_bit<0>(h, d[2], d[0]), d[2]);
         VF v = select_on_bit<2>(h, v_bit2, select_on_bit<3>(h, d[2], d[1]));
 #else
-        MF v_is_y = to_float_mask(hn::And(h, splat_u32(12)) == hn::Zero(DU()));
+        MF v_is_y = bits_clear<12>(h);
         MF v_is_x = to_float_mask(hn::And(h, splat_u32(13)) == splat_u32(12));
         VF v = hn::IfThenElse(v_is_y, d[1], hn::IfThenElse(v_is_x, d[0], d[2]));
 #endif
-        return flip_sign(u, sign_of_bit<0>(h)) + flip_sign(v, sign_of_bit<1>(h));
+        return flip_sign_by_bit<0>(u, h) + flip_sign_by_bit<1>(v, h);
     } else {
         // The 4-cube's edge midpoints: coordinate (h >> 3) & 3 is zero; the other three, in
         // order, get the signs of bits 0, 1, 2.
@@ -151,8 +167,8 @@ template <int D> HWY_INLINE VF gradient_dot(VU h, const VF (&d)[D]) {
         VF a = hn::IfThenElse(skip0, d[1], d[0]);
         VF b = hn::IfThenElse(skip_to1, d[2], d[1]);
         VF c = hn::IfThenElse(skip_to2, d[3], d[2]);
-        return (flip_sign(a, sign_of_bit<0>(h)) + flip_sign(b, sign_of_bit<1>(h))) +
-               flip_sign(c, sign_of_bit<2>(h));
+        return (flip_sign_by_bit<0>(a, h) + flip_sign_by_bit<1>(b, h)) +
+               flip_sign_by_bit<2>(c, h);
     }
 }
 
