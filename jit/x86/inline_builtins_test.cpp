@@ -49,6 +49,12 @@ const char* const kShaders[] = {
     "surface triples() { Ci = clamp(color(s, t, u), color(0), color(1)); Oi = mix(color(s), color(t), color(u, s, t)); }",
     // sin, cos and tan: the fast path, and the wide lanes (huge, ±inf, NaN) among them.
     "surface trig() { Ci = color(sin(s), cos(s), sin(u)); Oi = color(cos(u), sin(t * 1e-3), cos(t * 1e4)); }",
+    // One operand in several regions: each region's calls share their own reduction.
+    R"(surface trig_regions() {
+        float x = s * 10;
+        if (t > 0.5) Ci = color(sin(x), cos(x), 0); else Ci = color(cos(x), tan(x), sin(x));
+        Oi = color(sin(x), cos(u), 1);
+    })",
     "surface tangent() { Ci = color(tan(s), tan(u), tan(t * 1e-3)); Oi = color(tan(t * 1e4), tan(1.5707964), 0); }",
     // filterstep: each filter inline (the default is Catmull-Rom), with and without a width,
     // widths of zero, below the bound, infinite and NaN included.

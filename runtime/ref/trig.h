@@ -15,11 +15,11 @@
 // Beyond the limit (and for ±inf, NaN): the double library sine or cosine rounded to float,
 // which the JIT calls for those lanes only.
 //
-// Error against the double library (trig_test.cpp): at most 1.25 ULP of the exact value for
-// |x| ≤ kTrigFastLimit (measured on every 61st float of the range, both signs: sin 1.237 ULP
-// at 8.6067, cos 1.245 ULP at 297.7; SLJIT_TRIG_EXHAUSTIVE=1 checks every float), tan (their
-// quotient) at most 2.75 ULP (2.722 at 62.06); beyond it, the wide path is the correctly
-// rounded value but for double rounding.
+// Error against the double library (trig_test.cpp), for |x| ≤ kTrigFastLimit: sin and cos
+// at most 1.27 ULP of the exact value (every float of the range checked: sin 1.2634 ULP at
+// 621.24, cos 1.2610 ULP at 14.953; 0.7% of results not correctly rounded), tan (their
+// quotient) at most 2.75 ULP (2.722 at 62.06, every 61st float). Beyond the range the wide
+// path is the correctly rounded value but for double rounding.
 #pragma once
 
 namespace sljit::ref {

@@ -13,9 +13,9 @@
 namespace sljit::ref {
 namespace {
 
-// trig.h's bounds: the largest errors measured (every 61st float of the fast range) are
-// 1.2368 ULP (sin), 1.2446 ULP (cos) and 2.7216 ULP (tan, a quotient of the two).
-constexpr double kMaxUlp = 1.25;
+// trig.h's bounds: the largest errors measured over every float of the fast range are
+// 1.2634 ULP (sin) and 1.2610 ULP (cos); over every 61st, 2.7216 ULP (tan, their quotient).
+constexpr double kMaxUlp = 1.27;
 constexpr double kMaxTanUlp = 2.75;
 
 // The error of f in ULPs of the float binade of the exact (double) value.
