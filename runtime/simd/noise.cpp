@@ -167,8 +167,7 @@ template <int D> HWY_INLINE VF gradient_dot(VU h, const VF (&d)[D]) {
         VF a = hn::IfThenElse(skip0, d[1], d[0]);
         VF b = hn::IfThenElse(skip_to1, d[2], d[1]);
         VF c = hn::IfThenElse(skip_to2, d[3], d[2]);
-        return (flip_sign_by_bit<0>(a, h) + flip_sign_by_bit<1>(b, h)) +
-               flip_sign_by_bit<2>(c, h);
+        return (flip_sign_by_bit<0>(a, h) + flip_sign_by_bit<1>(b, h)) + flip_sign_by_bit<2>(c, h);
     }
 }
 
