@@ -327,7 +327,6 @@ void Parser::skip_to_block_end() {
     }
 }
 
-// Recovery inside a block: skip past the next ';', or stop before a '}' or a statement start.
 // A shader parameter without a default (3Delight and PRMan 13 output AOVs are often
 // written so) starts at zero, or the empty string.
 void Parser::default_missing_shader_params(FunctionDecl& fn) {
@@ -357,6 +356,7 @@ void Parser::skip_foreign_definition() {
     }
 }
 
+// Recovery inside a block: skip past the next ';', or stop before a '}' or a statement start.
 void Parser::sync_statement() {
     while (!at(TokenKind::End)) {
         if (accept(TokenKind::Semicolon)) return;
@@ -459,10 +459,10 @@ StmtPtr Parser::parse_statement_inner() {
     return s;
 }
 
-// PRMan 13 lets illuminance end with "name", value pairs ("lightcache", "send:light:…"):
-// hints and messages to the lights, which a light loop without them computes the same way
-// but for what a light would have received. They start at the first string constant
-// after the category (a position is never a string).
+// PRMan 13 lets illuminance end with "name", value pairs ("lightcache", "send:light:…"),
+// hints and messages to the lights: without them the loop runs the same, except that no
+// light receives a sent value. They start at the first string constant after the
+// category (a position is never a string).
 void Parser::drop_illuminance_params(Stmt& s) {
     for (size_t i = 1; i < s.args.size(); ++i) {
         if (s.args[i]->kind != ExprKind::String) continue;
