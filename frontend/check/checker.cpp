@@ -300,7 +300,11 @@ void Checker::check_statement(Stmt& s, Scope& scope) {
     }
     case StmtKind::Break:
     case StmtKind::Continue:
-        if (loop_depth_ == 0)
+        if (loop_depth_ == 0 && (illuminance_depth_ > 0 || light_block_depth_ > 0))
+            error(s.loc, std::string(s.kind == StmtKind::Break ? "break" : "continue") +
+                             " cannot leave an illuminance, illuminate or solar body "
+                             "(not supported)");
+        else if (loop_depth_ == 0)
             error(s.loc, std::string(s.kind == StmtKind::Break ? "break" : "continue") +
                              " outside a loop");
         else if (s.level > loop_depth_)
@@ -392,7 +396,12 @@ void Checker::check_lighting(Stmt& s, Scope& scope) {
     // seed's diffuse() does), even though each light reaches only some of the points.
     if (s.kind == StmtKind::Illuminance) ++illuminance_depth_;
     else ++light_block_depth_;
+    // A break or continue in the body cannot reach a loop around the statement: the
+    // lighting body is not lowered as a loop of the shader.
+    int saved_loops = loop_depth_;
+    loop_depth_ = 0;
     for (auto& b : s.body) check_statement(*b, scope);
+    loop_depth_ = saved_loops;
     if (s.kind == StmtKind::Illuminance) --illuminance_depth_;
     else --light_block_depth_;
 }
