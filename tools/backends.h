@@ -35,7 +35,7 @@ bool backend_available(const std::string& name, std::string& why);
 std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, const ir::Function& fn,
                                                     std::vector<std::string>& errors);
 // The same for a shader group (a surface with lights, displacement, atmosphere). The x86
-// backends run a surface with its lights, not yet displacement or atmosphere members (an
+// backends run the stages one after the other and refuse message passing between them (an
 // error says so).
 std::unique_ptr<CompiledShader> compile_group_for_backend(const std::string& name, const Group& group,
                                                           std::vector<std::string>& errors);

@@ -215,6 +215,10 @@ bool initializers_run_once(const ir::Function& fn) {
 std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, BlockFn body, Batch& batch,
                                      const interp::RunOptions& options, const std::vector<BlockFn>& light_inits) {
     std::vector<std::string> errors = check_inputs(p.fn, batch, options);
+    for (const LightProgram& lp : p.lights) { // run_group checks every light
+        std::vector<std::string> e = interp::check_shader(lp.program.fn, lp.params, batch.count());
+        errors.insert(errors.end(), e.begin(), e.end());
+    }
     if (!errors.empty()) return errors;
     const size_t n = batch.count();
     const int w = p.layout.width;

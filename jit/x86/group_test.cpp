@@ -309,6 +309,19 @@ TEST(X86Group, MessagesBetweenStagesAreNotSupportedYet) {
     EXPECT_NE(errors[0].find("message passing between the stages"), std::string::npos) << errors[0];
 }
 
+// An override that does not fit a light's parameter fails the run, as in run_group.
+TEST(X86Group, BadLightOverridesAreErrors) {
+    if (!cpu_has(Target::Avx2)) GTEST_SKIP();
+    Group g = surface_with(tree("shadeops/shaders/plastic.sl"),
+                           {tree("shadeops/shaders/pointlight.sl", {{"intensity", ParamValue("loud")}})});
+    Batch a = patch(5), b = patch(5);
+    EXPECT_FALSE(interp::run_group(g, a, {}).empty());
+    std::vector<std::string> errors;
+    auto shader = Shader::compile_group(g, Target::Avx2, errors);
+    ASSERT_NE(shader, nullptr) << errors[0];
+    EXPECT_FALSE(shader->run(b, {}).empty());
+}
+
 TEST(X86Group, GroupRunsTakeNoRunOptionParams) {
     if (!cpu_has(Target::Avx2)) GTEST_SKIP();
     Group g = surface_with(tree("shadeops/shaders/plastic.sl"), {tree("shadeops/shaders/pointlight.sl")});
