@@ -113,12 +113,12 @@ public:
         Vec c = mul(k(0.5f), add(s1, s2));
         Vec w = abs(sub(s2, s1));
         if (width) w = mul(w, *width); // absent, the reference's w · 1 is w
-        Mask wide = ge(w, mul(k(float(1e-8)), add(abs(c), k(1))));
+        Mask filtered = ge(w, mul(k(float(1e-8)), add(abs(c), k(1)))); // false for NaN
         Vec s = div(sub(c, edge), w);
         Vec f = filter == ref::StepFilter::kBox        ? box_step(s)
                 : filter == ref::StepFilter::kTriangle ? triangle_step(s)
                                                        : catmull_rom_step(s);
-        return sel(wide, f, sel(lt(c, edge), k(0), k(1)));
+        return sel(filtered, f, sel(lt(c, edge), k(0), k(1)));
     }
 
 private:
