@@ -115,5 +115,26 @@ TEST(Trig, SymmetriesAndSmallArguments) {
     }
 }
 
+// The algorithm's bits, pinned: every 1021st float of the fast range, both signs, through
+// sin, cos and tan, hashed (FNV-1a over the result bits). x86-64 and AArch64 builds (run
+// under qemu) give this value; a deliberate change of trig.h's algorithm re-pins it.
+TEST(Trig, SameBitsOnEveryPlatform) {
+    uint64_t hash = 1469598103934665603ull;
+    auto mix = [&hash](float f) {
+        const uint32_t b = std::bit_cast<uint32_t>(f);
+        for (int i = 0; i < 4; ++i) {
+            hash ^= (b >> (8 * i)) & 0xff;
+            hash *= 1099511628211ull;
+        }
+    };
+    for (uint32_t bits = 0; bits <= std::bit_cast<uint32_t>(kTrigFastLimit); bits += 1021)
+        for (float x : {std::bit_cast<float>(bits), -std::bit_cast<float>(bits)}) {
+            mix(sin_f(x));
+            mix(cos_f(x));
+            mix(tan_f(x));
+        }
+    EXPECT_EQ(hash, 0x4b0440527c87a853ull);
+}
+
 } // namespace
 } // namespace sljit::ref
