@@ -54,50 +54,125 @@ std::vector<std::string> check_inputs(const ir::Function& fn, const Batch& batch
 }
 
 void store_f(uint8_t* p, float x) { std::memcpy(p, &x, 4); }
-float load_f(const uint8_t* p) {
-    float x;
-    std::memcpy(&x, p, 4);
-    return x;
+
+bool has_loop(const ir::Function& fn) {
+    bool loops = false;
+    ir::walk(fn, [&](const ir::Inst& i) { loops = loops || i.op == ir::Opcode::Loop; });
+    return loops;
 }
 
-// A numeric global and the batch variable it is read from (null: missing).
-struct GlobalInput {
-    size_t slot;
-    const Batch::Variable* var;
-    bool one_if_missing; // Cs and Os default to (1, 1, 1)
+// The globals the code can read: those its instructions name, Ng (inline faceforward) and L
+// (illuminate); all of them when a call sees the globals or every slot, or lights read the
+// caller's slots.
+std::vector<bool> visible_slots(const ShaderProgram& p) {
+    std::vector<bool> seen(p.fn.slots.size(), !p.lights.empty());
+    for (const CallSite& site : p.sites)
+        if (site.reads_globals || site.reads_shader) seen.assign(seen.size(), true);
+    auto mark = [&](ir::SlotId id) {
+        if (id < seen.size()) seen[id] = true;
+    };
+    ir::walk(p.fn, [&](const ir::Inst& i) {
+        mark(i.slot);
+        for (const ir::SlotArg& a : i.slot_args) mark(a.slot);
+    });
+    mark(p.fn.find_slot("Ng"));
+    mark(p.fn.find_slot("L"));
+    return seen;
+}
+
+bool copied_global(const ir::Slot& slot) {
+    return slot.kind == SlotKind::Global && numeric(slot.type.kind) && !slot.type.is_array();
+}
+
+// The frame past the parameters that a block must find zeroed: everything up to the call
+// scratch but the numeric globals (read_inputs writes them whole; those the code cannot
+// see it never writes either), the entry mask (written whole) and the loop limit; the light
+// inputs and results too unless the shader lights (read_light_inputs writes only the live
+// lanes).
+std::vector<std::pair<uint32_t, uint32_t>> block_clears(const ShaderProgram& p) {
+    const FrameLayout& l = p.layout;
+    std::vector<std::pair<uint32_t, uint32_t>> kept;
+    for (size_t s = 0; s < p.fn.slots.size(); ++s)
+        if (copied_global(p.fn.slots[s]))
+            kept.push_back({uint32_t(l.slots[s].offset), uint32_t(l.slots[s].offset) + l.slots[s].bytes});
+    bool lighting = p.fn.kind == ir::ShaderKind::Light;
+    ir::walk(p.fn, [&](const ir::Inst& i) {
+        lighting = lighting || i.op == ir::Opcode::Illuminate || i.op == ir::Opcode::Solar;
+    });
+    kept.push_back({uint32_t(l.entry_mask), uint32_t(lighting ? l.surface_point : l.loop_limit)});
+    kept.push_back({uint32_t(l.loop_limit), uint32_t(l.scratch)});
+    std::sort(kept.begin(), kept.end());
+    std::vector<std::pair<uint32_t, uint32_t>> clears;
+    uint32_t at = l.params_end;
+    for (const auto& [begin, end] : kept) {
+        if (begin > at) clears.push_back({at, begin});
+        at = std::max(at, end);
+    }
+    if (at < uint32_t(l.scratch)) clears.push_back({at, uint32_t(l.scratch)});
+    return clears;
+}
+
+// A planned global resolved against this run's batch: the variable's data (null: the same
+// value in every lane, held in `lanes`).
+struct InputSource {
+    const BlockCopy* copy = nullptr;
+    const float* data = nullptr;
+    std::vector<float> lanes;
 };
 
-std::vector<GlobalInput> global_inputs(const ShaderProgram& p, const Batch& batch) {
-    std::vector<GlobalInput> in;
-    for (size_t s = 0; s < p.fn.slots.size(); ++s) {
-        const ir::Slot& slot = p.fn.slots[s];
-        if (slot.kind == SlotKind::Global && numeric(slot.type.kind) && !slot.type.is_array())
-            in.push_back({s, batch.find(slot.name), slot.name == "Cs" || slot.name == "Os"});
+// interp::run's globals: varying from the batch, uniform from point 0, missing ones 0 (Cs
+// and Os 1).
+std::vector<InputSource> resolve_inputs(const ShaderProgram& p, const Batch& batch) {
+    const int w = p.layout.width;
+    std::vector<InputSource> in;
+    for (const BlockCopy& c : p.io.inputs) {
+        InputSource& src = in.emplace_back();
+        src.copy = &c;
+        const auto* var = batch.find(p.fn.slots[c.slot].name);
+        if (var && !c.uniform) {
+            src.data = var->data.data();
+            continue;
+        }
+        for (int k = 0; k < c.comps; ++k) {
+            const float x = !var ? c.missing : batch.count() ? var->at(k, 0) : 0.0f;
+            src.lanes.insert(src.lanes.end(), size_t(w), x);
+        }
     }
     return in;
 }
 
-// Globals into the frame: varying from the block's points (tail lanes 0), uniform from
-// point 0 in every lane, missing Cs and Os (1, 1, 1), everything else missing 0.
-void read_globals(const ShaderProgram& p, const std::vector<GlobalInput>& inputs, const Batch& batch, uint32_t start,
-                  uint32_t count, uint8_t* frame) {
-    const int w = p.layout.width;
-    for (const GlobalInput& in : inputs) {
-        const ir::Slot& slot = p.fn.slots[in.slot];
-        const SlotStorage& st = p.layout.slots[in.slot];
-        for (int c = 0; c < st.comps; ++c) {
-            uint8_t* at = frame + st.offset + c * w * 4;
-            if (in.var && slot.type.varying) {
-                std::memcpy(at, &in.var->data[size_t(c) * batch.count() + start], size_t(count) * 4);
-                continue; // the tail lanes stay 0 from the frame's clearing
-            }
-            float x = 0.0f;
-            if (!in.var) x = in.one_if_missing ? 1.0f : 0.0f;
-            else if (batch.count()) x = in.var->at(c, 0);
-            if (x == 0.0f && !std::signbit(x)) continue; // the frame was cleared
-            for (int i = 0; i < w; ++i) store_f(at + i * 4, x);
+// Block copies between the batch (component-major over n points) and the frame (W floats
+// per component): `Lanes` is the block's count when it is a constant (full blocks of 8 or
+// 16), so the copies inline as vector moves; 0 for the tail, whose other lanes are zeroed.
+template <uint32_t Lanes>
+void read_inputs(const std::vector<InputSource>& in, size_t n, int w, size_t start, uint32_t count, uint8_t* frame) {
+    const size_t live = Lanes ? Lanes : count, lane_bytes = size_t(w) * 4;
+    for (const InputSource& src : in) {
+        uint8_t* at = frame + src.copy->offset;
+        if (!src.data) {
+            std::memcpy(at, src.lanes.data(), src.lanes.size() * 4);
+            continue;
+        }
+        for (int c = 0; c < src.copy->comps; ++c, at += lane_bytes) {
+            std::memcpy(at, src.data + size_t(c) * n + start, live * 4);
+            if (!Lanes) std::memset(at + live * 4, 0, lane_bytes - live * 4);
         }
     }
+}
+
+template <uint32_t Lanes>
+void write_outputs(const std::vector<BlockCopy>& out, const std::vector<float*>& data, size_t n, int w, size_t start,
+                   uint32_t count, const uint8_t* frame) {
+    const size_t live = Lanes ? Lanes : count;
+    for (size_t o = 0; o < out.size(); ++o)
+        for (int c = 0; c < out[o].comps; ++c)
+            std::memcpy(data[o] + size_t(c) * n + start, frame + out[o].offset + c * w * 4, live * 4);
+}
+
+// The entry mask: the block's live lanes set, the others clear.
+void write_entry_mask(int w, uint32_t count, uint8_t* mask) {
+    std::memset(mask, 0xff, size_t(count) * 4);
+    std::memset(mask + size_t(count) * 4, 0, size_t(w - int(count)) * 4);
 }
 
 // A light's inputs when it runs alone (shader_io.cpp light_inputs_from_batch): Ps (else P)
@@ -120,29 +195,6 @@ void read_light_inputs(const ShaderProgram& p, const Batch& batch, uint32_t star
         const float rc[3] = {r.x, r.y, r.z};
         for (int c = 0; c < 3; ++c) store_f(frame + p.layout.reflection + (c * w + int(i)) * 4, rc[c]);
     }
-}
-
-struct Output {
-    ir::SlotId slot;
-    int comps;
-    std::vector<float> staged; // component-major over the batch, when staging
-    float* data = nullptr;     // where the blocks write: staged, or the batch's variable
-};
-
-// Outputs go straight into the batch when nothing can stop the run after the first block
-// (only a runaway loop can, besides a built-in throwing, e.g. out of memory), every output
-// variable exists with its size, and no written global is uniform (uniform globals are read
-// from point 0, which the first block would have overwritten).
-bool write_directly(const ir::Function& fn, const Batch& batch, const std::vector<Output>& outputs) {
-    bool loops = false;
-    ir::walk(fn, [&](const ir::Inst& i) { loops = loops || i.op == ir::Opcode::Loop; });
-    if (loops) return false;
-    for (const Output& o : outputs) {
-        const ir::Slot& slot = fn.slots[o.slot];
-        const auto* var = batch.find(slot.name);
-        if (!var || var->components != o.comps || !slot.type.varying) return false;
-    }
-    return true;
 }
 
 size_t random_site_count(const ir::Function& fn) {
@@ -212,6 +264,26 @@ bool initializers_run_once(const ir::Function& fn) {
 }
 
 
+BlockIo plan_block_io(const ShaderProgram& p) {
+    BlockIo io;
+    const std::vector<bool> written = written_slots(p.fn), seen = visible_slots(p);
+    for (size_t s = 0; s < p.fn.slots.size(); ++s) {
+        const ir::Slot& slot = p.fn.slots[s];
+        if (!numeric(slot.type.kind) || slot.type.is_array()) continue;
+        BlockCopy c{ir::SlotId(s), p.layout.slots[s].offset, ir::component_count(slot.type.kind), !slot.type.varying,
+                    slot.name == "Cs" || slot.name == "Os" ? 1.0f : 0.0f};
+        if (slot.kind == SlotKind::Global && seen[s]) io.inputs.push_back(c);
+        if ((slot.kind == SlotKind::Global && written[s]) || (slot.kind == SlotKind::Param && slot.output)) {
+            io.outputs.push_back(c);
+            io.writes_uniform = io.writes_uniform || (slot.kind == SlotKind::Global && c.uniform);
+        }
+    }
+    io.clears = block_clears(p);
+    io.has_loop = has_loop(p.fn);
+    for (const LightProgram& lp : p.lights) io.has_loop = io.has_loop || has_loop(lp.program.fn);
+    return io;
+}
+
 std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, BlockFn body, Batch& batch,
                                      const interp::RunOptions& options, const std::vector<BlockFn>& light_inits) {
     std::vector<std::string> errors = check_inputs(p.fn, batch, options);
@@ -223,23 +295,26 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     const size_t n = batch.count();
     const int w = p.layout.width;
 
-    std::vector<Output> outputs;
-    const std::vector<bool> written = written_slots(p.fn);
-    for (size_t s = 0; s < p.fn.slots.size(); ++s) {
-        const ir::Slot& slot = p.fn.slots[s];
-        if (!numeric(slot.type.kind) || slot.type.is_array()) continue;
-        if ((slot.kind == SlotKind::Global && written[s]) || (slot.kind == SlotKind::Param && slot.output)) {
-            const int nc = ir::component_count(slot.type.kind);
-            outputs.push_back({ir::SlotId(s), nc, {}, nullptr});
-        }
+    // Outputs go straight into the batch (a missing variable added first) when nothing can
+    // stop the run after the first block (only a runaway loop can, besides a built-in
+    // throwing, e.g. out of memory), no output variable has other components, and no
+    // written global is uniform (uniform globals are read from point 0, which the first
+    // block would have overwritten). Else they are staged and written on success.
+    const std::vector<InputSource> inputs = resolve_inputs(p, batch); // before outputs are added
+    bool direct = !p.io.has_loop && !p.io.writes_uniform;
+    for (const BlockCopy& o : p.io.outputs) {
+        const auto* var = batch.find(p.fn.slots[o.slot].name);
+        direct = direct && (!var || var->components == o.comps);
     }
-    const bool direct = write_directly(p.fn, batch, outputs);
-    for (Output& o : outputs) {
+    std::vector<std::vector<float>> staged(direct ? 0 : p.io.outputs.size());
+    std::vector<float*> out_data;
+    for (size_t o = 0; o < p.io.outputs.size(); ++o) {
+        const BlockCopy& c = p.io.outputs[o];
         if (direct) {
-            o.data = batch.find(p.fn.slots[o.slot].name)->data.data();
+            out_data.push_back(batch.add(p.fn.slots[c.slot].name, c.comps).data.data());
         } else {
-            o.staged.assign(size_t(o.comps) * n, 0.0f);
-            o.data = o.staged.data();
+            staged[o].resize(size_t(c.comps) * n);
+            out_data.push_back(staged[o].data());
         }
     }
 
@@ -258,16 +333,18 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     std::unique_ptr<uint8_t, FreeFrame> frame(static_cast<uint8_t*>(std::aligned_alloc(64, frame_bytes)));
     if (!frame) return {"@" + p.fn.name + ": cannot allocate the block frame"};
     std::memset(frame.get(), 0, frame_bytes);
-    const std::vector<GlobalInput> inputs = global_inputs(p, batch);
+    const uint64_t limit = options.max_loop_iterations;
     for (size_t start = 0; start < n; start += size_t(w)) {
         const uint32_t count = uint32_t(std::min(n - start, size_t(w)));
         const bool run_init = start == 0 || !p.init_once;
-        const uint32_t keep = run_init ? 0 : p.layout.params_end;
-        std::memset(frame.get() + keep, 0, uint32_t(p.layout.scratch) - keep); // scratch needs no clearing
-        for (uint32_t i = 0; i < count; ++i) std::memset(frame.get() + p.layout.entry_mask + i * 4, 0xff, 4);
-        const uint64_t limit = options.max_loop_iterations;
+        if (run_init) std::memset(frame.get(), 0, p.layout.params_end);
+        for (const auto& [begin, end] : p.io.clears) std::memset(frame.get() + begin, 0, end - begin);
+        write_entry_mask(w, count, frame.get() + p.layout.entry_mask);
         std::memcpy(frame.get() + p.layout.loop_limit, &limit, sizeof limit);
-        read_globals(p, inputs, batch, uint32_t(start), count, frame.get());
+        const uint32_t full = count == uint32_t(w) ? count : 0; // 8 or 16: the fast paths
+        if (full == 8) read_inputs<8>(inputs, n, w, start, count, frame.get());
+        else if (full == 16) read_inputs<16>(inputs, n, w, start, count, frame.get());
+        else read_inputs<0>(inputs, n, w, start, count, frame.get());
         if (p.fn.kind == ir::ShaderKind::Light) read_light_inputs(p, batch, uint32_t(start), count, frame.get());
         st.block_start = uint32_t(start);
         st.block_count = count;
@@ -295,15 +372,12 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         body(frame.get(), &st);
         if (st.loop_limit_hit) st.errors.push_back("@" + p.fn.name + ": loop ran more than max_loop_iterations times");
         if (!st.errors.empty()) return st.errors;
-        for (Output& o : outputs) {
-            const SlotStorage& slot = p.layout.slots[o.slot];
-            for (int c = 0; c < o.comps; ++c)
-                for (uint32_t i = 0; i < count; ++i)
-                    o.data[size_t(c) * n + start + i] = load_f(frame.get() + slot.offset + (c * w + int(i)) * 4);
-        }
+        if (full == 8) write_outputs<8>(p.io.outputs, out_data, n, w, start, count, frame.get());
+        else if (full == 16) write_outputs<16>(p.io.outputs, out_data, n, w, start, count, frame.get());
+        else write_outputs<0>(p.io.outputs, out_data, n, w, start, count, frame.get());
     }
-    if (!direct)
-        for (Output& o : outputs) batch.add(p.fn.slots[o.slot].name, o.comps).data.swap(o.staged);
+    for (size_t o = 0; o < staged.size(); ++o)
+        batch.add(p.fn.slots[p.io.outputs[o].slot].name, p.io.outputs[o].comps).data.swap(staged[o]);
     if (options.warnings) options.warnings->insert(options.warnings->end(), st.warnings.begin(), st.warnings.end());
     return errors;
 }

@@ -19,6 +19,10 @@ using BlockFn = void (*)(uint8_t* frame, void* state);
 // Whether the parameter initializers can run once per batch (ShaderProgram::init_once).
 bool initializers_run_once(const ir::Function& fn);
 
+// What every block of `program` copies and clears (ShaderProgram::io); after lowering, which
+// decides the call sites.
+BlockIo plan_block_io(const ShaderProgram& program);
+
 // Runs `init` (the parameter initializers) and `body` on every block of the batch. A surface
 // with lights also gives each light's initializers when they run once per batch (else null:
 // they are inlined with the light's code).

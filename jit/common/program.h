@@ -11,6 +11,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sljit::jit {
@@ -88,6 +89,28 @@ struct CategoryCheck {
     int32_t result = 0;
 };
 
+// One numeric slot a block copies between the batch (component-major, SoA) and the frame
+// (W floats per component): a global the code can read, or an output written back.
+struct BlockCopy {
+    ir::SlotId slot = ir::kNoSlot;
+    int32_t offset = 0;
+    int comps = 1;
+    bool uniform = false;  // a global read from point 0 into every lane
+    float missing = 0.0f;  // a global the batch lacks: Cs and Os are (1, 1, 1)
+};
+
+// What run_program does around each block, planned once per compiled shader (immutable, so
+// runs on several threads share it): the globals to read (those the code or a call can see),
+// the outputs to copy back, and the frame bytes past the parameters to zero, i.e. what the
+// code may read before it writes (locals start at 0); the copied globals and the entry mask
+// are written whole every block instead.
+struct BlockIo {
+    std::vector<BlockCopy> inputs, outputs;
+    std::vector<std::pair<uint32_t, uint32_t>> clears; // [begin, end) byte ranges
+    bool has_loop = false;      // the loop limit can stop a run midway
+    bool writes_uniform = false; // an output is a uniform global
+};
+
 struct ShaderProgram {
     ir::Function fn; // a copy: call contexts read the shader's name, kind and slot names
     FrameLayout layout;
@@ -96,6 +119,7 @@ struct ShaderProgram {
     // Parameter initializers can run once per batch: every parameter is uniform, no
     // initializer has a side effect or a per-lane call, and the body stores no parameter.
     bool init_once = false;
+    BlockIo io; // batch_runner.h plan_block_io, after lowering
 
     // A surface compiled with its group's lights (light_program.h): the lights, whose frames
     // are nested in this shader's frame; the helper calls their inlined code makes; the

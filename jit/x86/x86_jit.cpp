@@ -156,6 +156,7 @@ std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const ParamMap* pa
         light_init_index.back() = int(ops.function_labels().size()) - 1;
     }
     if (errors.size() > first_error) return nullptr;
+    program.io = jit::plan_block_io(program);
     cc.finalize();
     for (const std::string& m : collector.messages) errors.push_back("@" + fn.name + ": asmjit: " + m);
     if (!collector.messages.empty()) return nullptr;
