@@ -163,10 +163,9 @@ ValueId Context::derive_call(const Inst& i, Dir d) {
         ValueId dt = p(2) == kNoValue ? kNoValue : b_.fmul(b_.fsub(x(1), x(0)), p(2));
         return add(add(da, db), dt);
     }
-    if (plain && n == 3 && base == "clamp") { // min(max(x, lo), hi)
-        ValueId m = b_.fmax(x(0), x(1));
-        ValueId dm = choose_side(*this, Opcode::FcmpGt, x(0), x(1), p(0), p(1));
-        return choose_side(*this, Opcode::FcmpLt, m, x(2), dm, p(2));
+    if (plain && n == 3 && base == "clamp") { // x > lo ? min(x, hi) : lo (ref::clamp)
+        ValueId below_hi = choose_side(*this, Opcode::FcmpGt, x(0), x(2), p(2), p(0)); // x < hi ? dx : dhi
+        return choose_side(*this, Opcode::FcmpGt, x(1), x(0), p(1), below_hi);         // x > lo ? that : dlo
     }
     if (plain && n == 3 && base == "smoothstep") {
         // t = clamp((x − e0)/(e1 − e0), 0, 1), result t²(3 − 2t): d = 6t(1 − t)·dt with

@@ -61,7 +61,7 @@ public:
         Vec poly = mul(mul(t, t), sub(k(3), mul(k(2), t)));
         return sel(lt(x, e0), k(0), sel(ge(x, e1), k(1), poly));
     }
-    Vec clamp(Vec x, Vec lo, Vec hi) { return min_nan_to_b(max_nan_to_b(x, lo), hi); }
+    Vec clamp(Vec x, Vec lo, Vec hi) { return sel(gt(x, lo), min_nan_to_b(x, hi), lo); } // ref::clamp
     Vec mix(Vec a, Vec b, Vec t) { return add(mul(sub(k(1), t), a), mul(t, b)); }
     Vec sqrt(Vec x) { return o_.unary(UnaryOp::Sqrt, max_nan_to_b(x, k(0))); }
     Vec inversesqrt(Vec x) { return sel(gt(x, k(0)), div(k(1), o_.unary(UnaryOp::Sqrt, x)), k(0)); }

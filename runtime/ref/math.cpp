@@ -81,8 +81,11 @@ template <typename T> T smoothstep(T e0, T e1, T x) {
     return (t * t) * (T(3) - T(2) * t);
 }
 
+// RI Spec 3.2 §15.1: min if x < min, max if x > max, else x. The order matters when the
+// bounds cross (min > max): x below min gives min (ARMan's smoke.sl ends its march on
+// clamp(ss, 0.005, end - d) that way). NaN gives min.
 template <typename T> T clamp(T x, T lo, T hi) {
-    return min_nan_to_b(max_nan_to_b(x, lo), hi);
+    return x > lo ? min_nan_to_b(x, hi) : lo;
 }
 
 template <typename T> T mix(T a, T b, T t) {

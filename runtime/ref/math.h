@@ -26,7 +26,7 @@ template <typename T> T sign(T x);                   // -1, 0 or 1 (NaN gives 0)
 template <typename T> T round_half_away(T x);        // SL round: halves away from zero
 template <typename T> T step(T edge, T x);           // x < edge ? 0 : 1
 template <typename T> T smoothstep(T e0, T e1, T x); // e0 == e1 behaves as step(e0, x)
-template <typename T> T clamp(T x, T lo, T hi);      // min(max(x, lo), hi); NaN gives lo
+template <typename T> T clamp(T x, T lo, T hi);      // x <= lo or NaN: lo; else min(x, hi)
 template <typename T> T mix(T a, T b, T t);          // (1 - t)·a + t·b: exact at t = 0 and 1
 
 // --- triples ----------------------------------------------------------------------------------

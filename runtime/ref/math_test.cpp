@@ -185,6 +185,10 @@ TYPED_TEST(RefMath, ClampAndMix) {
     EXPECT_EQ(clamp(T(-5), T(0), T(1)), T(0));
     EXPECT_EQ(clamp(T(0.25), T(0), T(1)), T(0.25));
     EXPECT_EQ(clamp(std::numeric_limits<T>::quiet_NaN(), T(0), T(1)), T(0));
+    // Crossed bounds follow the spec's order (min if below min, else max if above max).
+    EXPECT_EQ(clamp(T(0.001), T(0.005), T(0)), T(0.005));
+    EXPECT_EQ(clamp(T(0.5), T(0.005), T(0)), T(0));
+    EXPECT_EQ(clamp(std::numeric_limits<T>::quiet_NaN(), T(2), T(1)), T(2));
     // (1 - t)a + tb is exact at both ends, whatever a and b are.
     EXPECT_EQ(mix(T(0.1), T(0.7), T(0)), T(0.1));
     EXPECT_EQ(mix(T(0.1), T(0.7), T(1)), T(0.7));

@@ -141,10 +141,11 @@ const StabilityCase kCases[] = {
      "a - b·floor(a/b): the result takes the divisor's sign"},
     {"mod_negative_divisor", "mod.f.ff", {5.5f, -2}, {}, {}, E::kValues, {-0.5}, 0,
      "5.5 - (-2)·floor(-2.75) = -0.5"},
-    {"clamp_min_above_max", "clamp.f.fff", {0.5f, 1, 0}, {}, {}, E::kValues, {0}, 0,
-     "min(max(x, lo), hi): with lo > hi the result is hi (README.md, as OSL defines it)"},
+    {"clamp_min_above_max", "clamp.f.fff", {0.5f, 1, 0}, {}, {}, E::kValues, {1}, 0,
+     "RI Spec 3.2: min if x < min, else max if x > max: with min > max, x below min gives min "
+     "(ARMan's smoke.sl ends its ray march on it; OSL's min(max(x, lo), hi) would give hi)"},
     {"clamp_min_above_max_high_x", "clamp.f.fff", {5, 1, 0}, {}, {}, E::kValues, {0}, 0,
-     "lo > hi: hi, whatever x"},
+     "min > max and x above min: x > max, so max"},
     {"clamp_nan", "clamp.f.fff", {kNaN, -1, 1}, {}, {}, E::kValues, {-1}, 0,
      "clamp maps NaN to the lower bound (math.h), never NaN"},
 
