@@ -25,7 +25,12 @@ target_link_libraries(sljit_jit_common PUBLIC sljit_interp sljit_runtime_simd)
 
 # jit/x86: AVX2 and AVX-512 on asmjit's x86::Compiler.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    find_package(asmjit CONFIG REQUIRED)
+    # tools/build_asmjit's optimised build of Debian's asmjit source comes first: Debian's
+    # own libasmjit.a keeps asmjit's debug checks, 2.6x the time to compile a group.
+    set(SLJIT_ASMJIT_PREFIX ${PROJECT_SOURCE_DIR}/build/_deps/asmjit CACHE PATH
+        "Where tools/build_asmjit installs asmjit; Debian's libasmjit-dev is the fallback")
+    find_package(asmjit CONFIG REQUIRED HINTS ${SLJIT_ASMJIT_PREFIX} NO_CMAKE_PACKAGE_REGISTRY)
+    message(STATUS "asmjit: ${asmjit_DIR}")
     file(GLOB SLJIT_X86_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/x86/*.cpp)
     list(FILTER SLJIT_X86_SOURCES EXCLUDE REGEX "_test\\.cpp$")
     add_library(sljit_x86 STATIC ${SLJIT_X86_SOURCES})
