@@ -112,61 +112,55 @@ std::vector<std::pair<uint32_t, uint32_t>> block_clears(const ShaderProgram& p) 
     return clears;
 }
 
-// A planned global resolved against this run's batch: the variable's data (null: the same
-// value in every lane, held in `lanes`).
-struct InputSource {
-    const BlockCopy* copy = nullptr;
-    const float* data = nullptr;
-    std::vector<float> lanes;
+// One component's block copy between the batch (component-major over n points: this
+// component's data) and the frame (W floats at `offset`).
+struct ComponentCopy {
+    float* batch;
+    int32_t offset;
 };
 
-// interp::run's globals: varying from the batch, uniform from point 0, missing ones 0 (Cs
-// and Os 1).
-std::vector<InputSource> resolve_inputs(const ShaderProgram& p, const Batch& batch) {
+// The planned globals resolved against this run's batch: varying ones copied per block;
+// uniform and missing ones (interp::run: point 0, else 0 and Cs, Os 1) the same W-lane
+// image every block, at `offset`.
+struct Inputs {
+    std::vector<ComponentCopy> varying;
+    std::vector<std::pair<int32_t, std::vector<float>>> fixed;
+};
+
+Inputs resolve_inputs(const ShaderProgram& p, Batch& batch) {
     const int w = p.layout.width;
-    std::vector<InputSource> in;
+    Inputs in;
     for (const BlockCopy& c : p.io.inputs) {
-        InputSource& src = in.emplace_back();
-        src.copy = &c;
-        const auto* var = batch.find(p.fn.slots[c.slot].name);
+        Batch::Variable* var = batch.find(p.fn.slots[c.slot].name);
         if (var && !c.uniform) {
-            src.data = var->data.data();
+            for (int k = 0; k < c.comps; ++k)
+                in.varying.push_back({var->data.data() + size_t(k) * batch.count(), c.offset + k * w * 4});
             continue;
         }
-        for (int k = 0; k < c.comps; ++k) {
-            const float x = !var ? c.missing : batch.count() ? var->at(k, 0) : 0.0f;
-            src.lanes.insert(src.lanes.end(), size_t(w), x);
-        }
+        std::vector<float> lanes;
+        for (int k = 0; k < c.comps; ++k)
+            lanes.insert(lanes.end(), size_t(w), !var ? c.missing : batch.count() ? var->at(k, 0) : 0.0f);
+        in.fixed.push_back({c.offset, std::move(lanes)});
     }
     return in;
 }
 
-// Block copies between the batch (component-major over n points) and the frame (W floats
-// per component): `Lanes` is the block's count when it is a constant (full blocks of 8 or
-// 16), so the copies inline as vector moves; 0 for the tail, whose other lanes are zeroed.
+// `Lanes` is the block's count when it is a constant (full blocks of 8 or 16), so the
+// copies inline as vector moves; 0 for the tail, whose other lanes are zeroed.
 template <uint32_t Lanes>
-void read_inputs(const std::vector<InputSource>& in, size_t n, int w, size_t start, uint32_t count, uint8_t* frame) {
-    const size_t live = Lanes ? Lanes : count, lane_bytes = size_t(w) * 4;
-    for (const InputSource& src : in) {
-        uint8_t* at = frame + src.copy->offset;
-        if (!src.data) {
-            std::memcpy(at, src.lanes.data(), src.lanes.size() * 4);
-            continue;
-        }
-        for (int c = 0; c < src.copy->comps; ++c, at += lane_bytes) {
-            std::memcpy(at, src.data + size_t(c) * n + start, live * 4);
-            if (!Lanes) std::memset(at + live * 4, 0, lane_bytes - live * 4);
-        }
+void read_inputs(const Inputs& in, int w, size_t start, uint32_t count, uint8_t* frame) {
+    const size_t live = Lanes ? Lanes : count;
+    for (const ComponentCopy& c : in.varying) {
+        std::memcpy(frame + c.offset, c.batch + start, live * 4);
+        if (!Lanes) std::memset(frame + c.offset + live * 4, 0, (size_t(w) - live) * 4);
     }
+    for (const auto& [offset, lanes] : in.fixed) std::memcpy(frame + offset, lanes.data(), lanes.size() * 4);
 }
 
 template <uint32_t Lanes>
-void write_outputs(const std::vector<BlockCopy>& out, const std::vector<float*>& data, size_t n, int w, size_t start,
-                   uint32_t count, const uint8_t* frame) {
+void write_outputs(const std::vector<ComponentCopy>& out, size_t start, uint32_t count, const uint8_t* frame) {
     const size_t live = Lanes ? Lanes : count;
-    for (size_t o = 0; o < out.size(); ++o)
-        for (int c = 0; c < out[o].comps; ++c)
-            std::memcpy(data[o] + size_t(c) * n + start, frame + out[o].offset + c * w * 4, live * 4);
+    for (const ComponentCopy& c : out) std::memcpy(c.batch + start, frame + c.offset, live * 4);
 }
 
 // The entry mask: the block's live lanes set, the others clear.
@@ -223,7 +217,7 @@ std::unique_ptr<RunState> light_state(const LightProgram& lp, RunState& caller, 
 }
 
 // What the group's part of the frame needs at the start of a block: no light run cached,
-// the staged globals and presence masks from the batch, each light's loop limit.
+// the staged globals and presence masks from the batch.
 void prepare_lights(const ShaderProgram& p, const Batch& batch, uint32_t start, uint32_t count, uint8_t* frame) {
     const int w = p.layout.width;
     for (const LightProgram& lp : p.lights) std::memset(frame + lp.cache_lanes, 0, size_t(w) * 4);
@@ -300,22 +294,24 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     // throwing, e.g. out of memory), no output variable has other components, and no
     // written global is uniform (uniform globals are read from point 0, which the first
     // block would have overwritten). Else they are staged and written on success.
-    const std::vector<InputSource> inputs = resolve_inputs(p, batch); // before outputs are added
+    const Inputs inputs = resolve_inputs(p, batch); // before outputs are added
     bool direct = !p.io.has_loop && !p.io.writes_uniform;
     for (const BlockCopy& o : p.io.outputs) {
         const auto* var = batch.find(p.fn.slots[o.slot].name);
         direct = direct && (!var || var->components == o.comps);
     }
     std::vector<std::vector<float>> staged(direct ? 0 : p.io.outputs.size());
-    std::vector<float*> out_data;
+    std::vector<ComponentCopy> outputs;
     for (size_t o = 0; o < p.io.outputs.size(); ++o) {
         const BlockCopy& c = p.io.outputs[o];
+        float* data = nullptr;
         if (direct) {
-            out_data.push_back(batch.add(p.fn.slots[c.slot].name, c.comps).data.data());
+            data = batch.add(p.fn.slots[c.slot].name, c.comps).data.data();
         } else {
             staged[o].resize(size_t(c.comps) * n);
-            out_data.push_back(staged[o].data());
+            data = staged[o].data();
         }
+        for (int k = 0; k < c.comps; ++k) outputs.push_back({data + size_t(k) * n, c.offset + k * w * 4});
     }
 
     RunState st;
@@ -333,18 +329,24 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     std::unique_ptr<uint8_t, FreeFrame> frame(static_cast<uint8_t*>(std::aligned_alloc(64, frame_bytes)));
     if (!frame) return {"@" + p.fn.name + ": cannot allocate the block frame"};
     std::memset(frame.get(), 0, frame_bytes);
+    // The code only reads the loop limits and the entry mask: set once, the mask again for
+    // the tail.
     const uint64_t limit = options.max_loop_iterations;
+    std::memcpy(frame.get() + p.layout.loop_limit, &limit, sizeof limit);
+    for (const LightProgram& lp : p.lights)
+        std::memcpy(frame.get() + lp.base + lp.program.layout.loop_limit, &limit, sizeof limit);
+    uint32_t mask_count = 0;
     for (size_t start = 0; start < n; start += size_t(w)) {
         const uint32_t count = uint32_t(std::min(n - start, size_t(w)));
         const bool run_init = start == 0 || !p.init_once;
         if (run_init) std::memset(frame.get(), 0, p.layout.params_end);
         for (const auto& [begin, end] : p.io.clears) std::memset(frame.get() + begin, 0, end - begin);
-        write_entry_mask(w, count, frame.get() + p.layout.entry_mask);
-        std::memcpy(frame.get() + p.layout.loop_limit, &limit, sizeof limit);
+        if (count != mask_count) write_entry_mask(w, count, frame.get() + p.layout.entry_mask);
+        mask_count = count;
         const uint32_t full = count == uint32_t(w) ? count : 0; // 8 or 16: the fast paths
-        if (full == 8) read_inputs<8>(inputs, n, w, start, count, frame.get());
-        else if (full == 16) read_inputs<16>(inputs, n, w, start, count, frame.get());
-        else read_inputs<0>(inputs, n, w, start, count, frame.get());
+        if (full == 8) read_inputs<8>(inputs, w, start, count, frame.get());
+        else if (full == 16) read_inputs<16>(inputs, w, start, count, frame.get());
+        else read_inputs<0>(inputs, w, start, count, frame.get());
         if (p.fn.kind == ir::ShaderKind::Light) read_light_inputs(p, batch, uint32_t(start), count, frame.get());
         st.block_start = uint32_t(start);
         st.block_count = count;
@@ -355,7 +357,6 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
             const LightProgram& lp = p.lights[l];
             RunState& ls = *st.lights[l];
             uint8_t* light_frame = frame.get() + lp.base;
-            std::memcpy(light_frame + lp.program.layout.loop_limit, &limit, sizeof limit);
             ls.block_start = st.block_start;
             ls.block_count = count;
             ls.call_options.first_point_index = st.call_options.first_point_index;
@@ -372,9 +373,9 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         body(frame.get(), &st);
         if (st.loop_limit_hit) st.errors.push_back("@" + p.fn.name + ": loop ran more than max_loop_iterations times");
         if (!st.errors.empty()) return st.errors;
-        if (full == 8) write_outputs<8>(p.io.outputs, out_data, n, w, start, count, frame.get());
-        else if (full == 16) write_outputs<16>(p.io.outputs, out_data, n, w, start, count, frame.get());
-        else write_outputs<0>(p.io.outputs, out_data, n, w, start, count, frame.get());
+        if (full == 8) write_outputs<8>(outputs, start, count, frame.get());
+        else if (full == 16) write_outputs<16>(outputs, start, count, frame.get());
+        else write_outputs<0>(outputs, start, count, frame.get());
     }
     for (size_t o = 0; o < staged.size(); ++o)
         batch.add(p.fn.slots[p.io.outputs[o].slot].name, p.io.outputs[o].comps).data.swap(staged[o]);
