@@ -61,13 +61,36 @@ bool has_loop(const ir::Function& fn) {
     return loops;
 }
 
-// The globals the code can read: those its instructions name, Ng (inline faceforward) and L
-// (illuminate); all of them when a call sees the globals or every slot, or lights read the
-// caller's slots.
+// Slots whose first use is a whole, unmasked store in the body's straight-line start (no
+// initializer names them): the block's code writes every lane before anything reads them.
+std::vector<bool> stored_first(const ir::Function& fn) {
+    std::vector<bool> named(fn.slots.size(), false), first(fn.slots.size(), false);
+    auto name = [&](const ir::Inst& i) {
+        if (i.slot < named.size()) named[i.slot] = true;
+        for (const ir::SlotArg& a : i.slot_args)
+            if (a.slot < named.size()) named[a.slot] = true;
+    };
+    for (const ir::Slot& s : fn.slots) ir::walk(s.init, name);
+    for (const ir::Inst& i : fn.body.insts) {
+        const bool jumps = i.op == ir::Opcode::Return || i.op == ir::Opcode::Break ||
+                           i.op == ir::Opcode::Continue || i.op == ir::Opcode::FnRet;
+        if (!i.regions.empty() || jumps) break; // what follows may not run
+        if (i.op == ir::Opcode::Store && i.mask == ir::kNoValue && i.slot < named.size() && !named[i.slot])
+            first[i.slot] = true;
+        name(i);
+    }
+    return first;
+}
+
+// The globals the code can read: those its instructions name but does not store first, Ng
+// (inline faceforward) and L (illuminate); all of them when a call sees the globals or
+// every slot, or lights read the caller's slots.
 std::vector<bool> visible_slots(const ShaderProgram& p) {
-    std::vector<bool> seen(p.fn.slots.size(), !p.lights.empty());
+    std::vector<bool> seen(p.fn.slots.size(), true);
+    if (!p.lights.empty()) return seen;
     for (const CallSite& site : p.sites)
-        if (site.reads_globals || site.reads_shader) seen.assign(seen.size(), true);
+        if (site.reads_globals || site.reads_shader) return seen;
+    seen.assign(seen.size(), false);
     auto mark = [&](ir::SlotId id) {
         if (id < seen.size()) seen[id] = true;
     };
@@ -75,6 +98,8 @@ std::vector<bool> visible_slots(const ShaderProgram& p) {
         mark(i.slot);
         for (const ir::SlotArg& a : i.slot_args) mark(a.slot);
     });
+    const std::vector<bool> first = stored_first(p.fn);
+    for (size_t s = 0; s < seen.size(); ++s) seen[s] = seen[s] && !first[s];
     mark(p.fn.find_slot("Ng"));
     mark(p.fn.find_slot("L"));
     return seen;
@@ -85,16 +110,16 @@ bool copied_global(const ir::Slot& slot) {
 }
 
 // The frame past the parameters that a block must find zeroed: everything up to the call
-// scratch but the numeric globals (read_inputs writes them whole; those the code cannot
-// see it never writes either), the entry mask (written whole) and the loop limit; the light
+// scratch but the numeric globals (read_inputs writes them whole; those it does not read
+// the code stores whole first or never names), the entry mask (written whole) and the loop limit; the light
 // inputs and results too unless the shader lights (read_light_inputs writes only the live
 // lanes).
 std::vector<std::pair<uint32_t, uint32_t>> block_clears(const ShaderProgram& p) {
     const FrameLayout& l = p.layout;
     std::vector<std::pair<uint32_t, uint32_t>> kept;
-    for (size_t s = 0; s < p.fn.slots.size(); ++s)
+    for (size_t s = 0; s < p.fn.slots.size(); ++s) // with the padding to the next slot, which nothing reads
         if (copied_global(p.fn.slots[s]))
-            kept.push_back({uint32_t(l.slots[s].offset), uint32_t(l.slots[s].offset) + l.slots[s].bytes});
+            kept.push_back({uint32_t(l.slots[s].offset), (uint32_t(l.slots[s].offset) + l.slots[s].bytes + 63) & ~63u});
     bool lighting = p.fn.kind == ir::ShaderKind::Light;
     ir::walk(p.fn, [&](const ir::Inst& i) {
         lighting = lighting || i.op == ir::Opcode::Illuminate || i.op == ir::Opcode::Solar;
