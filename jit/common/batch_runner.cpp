@@ -241,20 +241,18 @@ std::unique_ptr<RunState> light_state(const LightProgram& lp, RunState& caller, 
     return st;
 }
 
-// What the group's part of the frame needs at the start of a block: no light run cached,
-// the staged globals and presence masks from the batch.
-void prepare_lights(const ShaderProgram& p, const Batch& batch, uint32_t start, uint32_t count, uint8_t* frame) {
+// The caller's globals a group stages (StagedGlobal) against this run's batch: the presence
+// masks set once (the frame starts zeroed, so are the copies of missing variables), the
+// present ones added to the per-block copies.
+void stage_globals(const ShaderProgram& p, Batch& batch, uint8_t* frame, Inputs& inputs) {
     const int w = p.layout.width;
-    for (const LightProgram& lp : p.lights) std::memset(frame + lp.cache_lanes, 0, size_t(w) * 4);
     for (const StagedGlobal& g : p.staged) {
-        const auto* var = batch.find(g.name);
+        Batch::Variable* var = batch.find(g.name);
         const bool present = var && (g.comps == 0 || var->components == g.comps);
         std::memset(frame + g.present, present ? 0xff : 0, size_t(w) * 4);
-        if (!g.comps) continue;
-        std::memset(frame + g.offset, 0, size_t(g.comps) * size_t(w) * 4);
         if (present)
             for (int c = 0; c < g.comps; ++c)
-                std::memcpy(frame + g.offset + c * w * 4, &var->data[size_t(c) * batch.count() + start], size_t(count) * 4);
+                inputs.varying.push_back({var->data.data() + size_t(c) * batch.count(), g.offset + c * w * 4});
     }
 }
 
@@ -319,7 +317,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     // throwing, e.g. out of memory), no output variable has other components, and no
     // written global is uniform (uniform globals are read from point 0, which the first
     // block would have overwritten). Else they are staged and written on success.
-    const Inputs inputs = resolve_inputs(p, batch); // before outputs are added
+    Inputs inputs = resolve_inputs(p, batch); // before outputs are added
     bool direct = !p.io.has_loop && !p.io.writes_uniform;
     for (const BlockCopy& o : p.io.outputs) {
         const auto* var = batch.find(p.fn.slots[o.slot].name);
@@ -360,6 +358,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     std::memcpy(frame.get() + p.layout.loop_limit, &limit, sizeof limit);
     for (const LightProgram& lp : p.lights)
         std::memcpy(frame.get() + lp.base + lp.program.layout.loop_limit, &limit, sizeof limit);
+    stage_globals(p, batch, frame.get(), inputs);
     uint32_t mask_count = 0;
     for (size_t start = 0; start < n; start += size_t(w)) {
         const uint32_t count = uint32_t(std::min(n - start, size_t(w)));
@@ -377,7 +376,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         st.block_count = count;
         st.call_options.first_point_index = options.first_point_index + uint32_t(start);
         st.prints_block.assign(p.sites.size(), 0);
-        if (!p.lights.empty()) prepare_lights(p, batch, uint32_t(start), count, frame.get());
+        for (const LightProgram& lp : p.lights) std::memset(frame.get() + lp.cache_lanes, 0, size_t(w) * 4); // no run cached
         for (size_t l = 0; l < p.lights.size(); ++l) {
             const LightProgram& lp = p.lights[l];
             RunState& ls = *st.lights[l];
