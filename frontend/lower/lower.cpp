@@ -106,6 +106,11 @@ void Lowering::lower_block(const Stmt& block) {
     for (const auto& s : block.body) lower_statement(*s);
 }
 
+ir::ValueId Lowering::varying_control(ir::ValueId cond) {
+    if (!inline_stack_.empty() && b_.type_of(cond).varying) inline_stack_.back().uniform_returns = false;
+    return cond;
+}
+
 ir::ValueId Lowering::lower_condition(const Expr& cond) {
     ir::ValueId v = lower_expr(cond);
     if (cond.type.is_bool()) return v;
@@ -137,7 +142,7 @@ void Lowering::lower_statement(const Stmt& s) {
         for (const VarDecl& d : s.decls) lower_decl(d);
         break;
     case StmtKind::If:
-        b_.begin_if(lower_condition(*s.cond));
+        b_.begin_if(varying_control(lower_condition(*s.cond)));
         lower_statement(*s.body[0]);
         if (s.body.size() > 1) {
             b_.begin_else();
@@ -149,7 +154,7 @@ void Lowering::lower_statement(const Stmt& s) {
     case StmtKind::For:
         if (s.init) lower_expr(*s.init);
         b_.begin_loop();
-        b_.begin_loop_body(lower_condition(*s.cond));
+        b_.begin_loop_body(varying_control(lower_condition(*s.cond)));
         lower_statement(*s.body[0]);
         if (s.step) {
             b_.begin_loop_step();
@@ -169,6 +174,7 @@ void Lowering::lower_statement(const Stmt& s) {
             InlineFrame f = inline_stack_.back();
             ir::ValueId v = lower_expr_as(*s.expr, f.fn->return_type);
             b_.store(f.result, v);
+            if (b_.type_of(v).varying) inline_stack_.back().uniform_returns = false;
         }
         b_.fnret();
         break;
@@ -210,6 +216,7 @@ void Lowering::lower_lighting(const Stmt& s) {
     }
     lighting_ = &s;
     lighting_inline_depth_ = inline_stack_.size();
+    if (!inline_stack_.empty()) inline_stack_.back().uniform_returns = false; // lit lanes vary
     lower_statement(*s.body[0]);
     lighting_ = nullptr;
     b_.end_lighting();
@@ -271,6 +278,11 @@ ir::ValueId Lowering::inline_call(const Expr& call, const FunctionDecl& fn) {
     b_.begin_fnblock();
     if (fn.body) lower_block(*fn.body);
     b_.end_fnblock();
+    // Every return stored a uniform value and none sat under varying control flow (zero()
+    // with `return 0`): the result is uniform, so `uniform float k = zero();` and a uniform
+    // assignment under `if (zero() > 0)` are well typed before the uniformity pass runs.
+    // Its one load is the one below.
+    if (result != ir::kNoSlot && inline_stack_.back().uniform_returns) fn_.slots[result].type.varying = false;
     inline_stack_.pop_back();
     for (const WriteBack& w : write_backs) store_to(*w.target, b_.load(w.temp));
     for (auto it = saved.rbegin(); it != saved.rend(); ++it) {

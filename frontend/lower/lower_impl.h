@@ -22,6 +22,8 @@ private:
     void lower_decl(const VarDecl& d);
     void lower_lighting(const Stmt& s);
     ir::ValueId lower_condition(const Expr& cond);
+    // Notes a varying if or loop condition in the function being inlined; returns cond.
+    ir::ValueId varying_control(ir::ValueId cond);
     ir::ValueId inline_call(const Expr& call, const FunctionDecl& fn);
 
     // Expressions (lower_expr.cpp)
@@ -61,6 +63,8 @@ private:
         const FunctionDecl* fn;
         ir::SlotId result;
         SourceLoc call; // where the call is
+        // No return so far stored a varying value or sat under varying control flow.
+        bool uniform_returns = true;
     };
     std::vector<InlineFrame> inline_stack_;
     // The lighting statement (illuminance, illuminate, solar) being lowered, if any, and how
