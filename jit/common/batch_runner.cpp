@@ -75,21 +75,28 @@ std::vector<bool> stored_first(const ir::Function& fn) {
         const bool jumps = i.op == ir::Opcode::Return || i.op == ir::Opcode::Break ||
                            i.op == ir::Opcode::Continue || i.op == ir::Opcode::FnRet;
         if (!i.regions.empty() || jumps) break; // what follows may not run
-        if (i.op == ir::Opcode::Store && i.mask == ir::kNoValue && i.slot < named.size() && !named[i.slot])
+        if (i.op == ir::Opcode::Store && i.mask == ir::kNoValue && i.slot < named.size() && !named[i.slot] &&
+            !fn.slots[i.slot].type.is_array())
             first[i.slot] = true;
         name(i);
     }
     return first;
 }
 
-// The globals the code can read: those its instructions name but does not store first, Ng
-// (inline faceforward) and L (illuminate); all of them when a call sees the globals or
-// every slot, or lights read the caller's slots.
-std::vector<bool> visible_slots(const ShaderProgram& p) {
-    std::vector<bool> seen(p.fn.slots.size(), true);
-    if (!p.lights.empty()) return seen;
+// Whether a call or a light can see slots the code does not name: a call that reads the
+// globals or every slot (message passing), lights reading the caller's slots.
+bool slots_seen_by_calls(const ShaderProgram& p) {
+    if (!p.lights.empty()) return true;
     for (const CallSite& site : p.sites)
-        if (site.reads_globals || site.reads_shader) return seen;
+        if (site.reads_globals || site.reads_shader) return true;
+    return false;
+}
+
+// The globals the code can read: those its instructions name but does not store first, Ng
+// (inline faceforward) and L (illuminate); all of them when calls or lights see them.
+std::vector<bool> visible_slots(const ShaderProgram& p, const std::vector<bool>& first) {
+    std::vector<bool> seen(p.fn.slots.size(), true);
+    if (slots_seen_by_calls(p)) return seen;
     seen.assign(seen.size(), false);
     auto mark = [&](ir::SlotId id) {
         if (id < seen.size()) seen[id] = true;
@@ -98,7 +105,6 @@ std::vector<bool> visible_slots(const ShaderProgram& p) {
         mark(i.slot);
         for (const ir::SlotArg& a : i.slot_args) mark(a.slot);
     });
-    const std::vector<bool> first = stored_first(p.fn);
     for (size_t s = 0; s < seen.size(); ++s) seen[s] = seen[s] && !first[s];
     mark(p.fn.find_slot("Ng"));
     mark(p.fn.find_slot("L"));
@@ -111,14 +117,16 @@ bool copied_global(const ir::Slot& slot) {
 
 // The frame past the parameters that a block must find zeroed: everything up to the call
 // scratch but the numeric globals (read_inputs writes them whole; those it does not read
-// the code stores whole first or never names), the entry mask (written whole) and the loop limit; the light
+// the code stores whole first or never names), the slots the code stores whole first (a
+// global only when no call or light sees it: message passing finds only params and globals), the entry mask (written whole) and the loop limit; the light
 // inputs and results too unless the shader lights (read_light_inputs writes only the live
 // lanes).
-std::vector<std::pair<uint32_t, uint32_t>> block_clears(const ShaderProgram& p) {
+std::vector<std::pair<uint32_t, uint32_t>> block_clears(const ShaderProgram& p, const std::vector<bool>& first) {
     const FrameLayout& l = p.layout;
+    const bool seen_by_calls = slots_seen_by_calls(p);
     std::vector<std::pair<uint32_t, uint32_t>> kept;
     for (size_t s = 0; s < p.fn.slots.size(); ++s) // with the padding to the next slot, which nothing reads
-        if (copied_global(p.fn.slots[s]))
+        if (copied_global(p.fn.slots[s]) || (first[s] && (p.fn.slots[s].kind != SlotKind::Global || !seen_by_calls)))
             kept.push_back({uint32_t(l.slots[s].offset), (uint32_t(l.slots[s].offset) + l.slots[s].bytes + 63) & ~63u});
     bool lighting = p.fn.kind == ir::ShaderKind::Light;
     ir::walk(p.fn, [&](const ir::Inst& i) {
@@ -283,7 +291,7 @@ bool initializers_run_once(const ir::Function& fn) {
 
 BlockIo plan_block_io(const ShaderProgram& p) {
     BlockIo io;
-    const std::vector<bool> written = written_slots(p.fn), seen = visible_slots(p);
+    const std::vector<bool> written = written_slots(p.fn), first = stored_first(p.fn), seen = visible_slots(p, first);
     for (size_t s = 0; s < p.fn.slots.size(); ++s) {
         const ir::Slot& slot = p.fn.slots[s];
         if (!numeric(slot.type.kind) || slot.type.is_array()) continue;
@@ -295,7 +303,7 @@ BlockIo plan_block_io(const ShaderProgram& p) {
             io.writes_uniform = io.writes_uniform || (slot.kind == SlotKind::Global && c.uniform);
         }
     }
-    io.clears = block_clears(p);
+    io.clears = block_clears(p, first);
     io.has_loop = has_loop(p.fn);
     for (const LightProgram& lp : p.lights) io.has_loop = io.has_loop || has_loop(lp.program.fn);
     return io;
