@@ -9,18 +9,6 @@ namespace sljit::jit {
 
 namespace {
 
-float load_f(const uint8_t* p) {
-    float x;
-    std::memcpy(&x, p, 4);
-    return x;
-}
-void store_f(uint8_t* p, float x) { std::memcpy(p, &x, 4); }
-uint32_t load_u(const uint8_t* p) {
-    uint32_t x;
-    std::memcpy(&x, p, 4);
-    return x;
-}
-void store_u(uint8_t* p, uint32_t x) { std::memcpy(p, &x, 4); }
 const std::string* load_str(const uint8_t* p) {
     const std::string* s;
     std::memcpy(&s, p, sizeof s);
@@ -36,11 +24,11 @@ void read_elems(const uint8_t* at, ir::Kind kind, uint32_t elems, int width, int
             v.s[e] = s ? *s : std::string();
         } else if (kind == ir::Kind::B) {
             for (uint32_t i = 0; i < v.width; ++i)
-                v.b[size_t(e) * v.width + i] = load_u(at + (size_t(e) * width + i) * 4) != 0;
+                v.b[size_t(e) * v.width + i] = frame_load_u(at + (size_t(e) * width + i) * 4) != 0;
         } else {
             for (int c = 0; c < nc; ++c)
                 for (uint32_t i = 0; i < v.width; ++i)
-                    v.f[(size_t(e) * nc + c) * v.width + i] = load_f(at + ((size_t(e) * nc + c) * width + i) * 4);
+                    v.f[(size_t(e) * nc + c) * v.width + i] = frame_load_f(at + ((size_t(e) * nc + c) * width + i) * 4);
         }
     }
 }
@@ -60,10 +48,10 @@ void write_value(const interp::Value<float>& v, int width, uint8_t* at) {
     }
     for (int i = 0; i < width; ++i) {
         if (v.kind == ir::Kind::B) {
-            store_u(at + size_t(i) * 4, v.bit(uint32_t(i)) ? ~0u : 0u);
+            frame_store_u(at + size_t(i) * 4, v.bit(uint32_t(i)) ? ~0u : 0u);
             continue;
         }
-        for (int c = 0; c < nc; ++c) store_f(at + (size_t(c) * width + i) * 4, v.get(c, uint32_t(i)));
+        for (int c = 0; c < nc; ++c) frame_store_f(at + (size_t(c) * width + i) * 4, v.get(c, uint32_t(i)));
     }
 }
 
@@ -80,11 +68,11 @@ void write_slot(const interp::Value<float>& v, const SlotStorage& st, int width,
         if (v.kind == ir::Kind::Str) continue; // strings are interned by the caller
         for (int i = 0; i < width; ++i) {
             if (v.kind == ir::Kind::B) {
-                store_u(at + (size_t(e) * width + i) * 4, v.b[size_t(e) * v.width + v.lane(uint32_t(i))] ? ~0u : 0u);
+                frame_store_u(at + (size_t(e) * width + i) * 4, v.b[size_t(e) * v.width + v.lane(uint32_t(i))] ? ~0u : 0u);
                 continue;
             }
             for (int c = 0; c < nc; ++c)
-                store_f(at + ((size_t(e) * nc + c) * width + i) * 4,
+                frame_store_f(at + ((size_t(e) * nc + c) * width + i) * 4,
                         v.f[(size_t(e) * nc + c) * v.width + v.lane(uint32_t(i))]);
         }
     }

@@ -6,8 +6,24 @@
 #include "jit/interp/value.h"
 
 #include <cstdint>
+#include <cstring>
 
 namespace sljit::jit {
+
+// One float or 32-bit word of a frame at byte address p (frames are byte-addressed, so
+// through memcpy: no alignment or aliasing assumption).
+inline float frame_load_f(const uint8_t* p) {
+    float x;
+    std::memcpy(&x, p, 4);
+    return x;
+}
+inline void frame_store_f(uint8_t* p, float x) { std::memcpy(p, &x, 4); }
+inline uint32_t frame_load_u(const uint8_t* p) {
+    uint32_t x;
+    std::memcpy(&x, p, 4);
+    return x;
+}
+inline void frame_store_u(uint8_t* p, uint32_t x) { std::memcpy(p, &x, 4); }
 
 // A value spilled at frame + offset (W lanes per component; a string as one pointer).
 void read_value(const uint8_t* at, ir::Type type, int width, interp::Value<float>& out);

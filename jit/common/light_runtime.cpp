@@ -12,17 +12,7 @@ namespace sljit::jit {
 
 namespace {
 
-float load_f(const uint8_t* p) {
-    float x;
-    std::memcpy(&x, p, 4);
-    return x;
-}
-void store_f(uint8_t* p, float x) { std::memcpy(p, &x, 4); }
-bool mask_set(const uint8_t* p) {
-    uint32_t m;
-    std::memcpy(&m, p, 4);
-    return m != 0;
-}
+bool mask_set(const uint8_t* p) { return frame_load_u(p) != 0; }
 void store_uniform_mask(uint8_t* p, int width, bool on) {
     const uint32_t m = on ? ~0u : 0u;
     for (int i = 0; i < width; ++i) std::memcpy(p + i * 4, &m, 4);
@@ -34,7 +24,7 @@ bool available(const uint8_t* frame, const CallerGlobal& g) {
 
 ref::Vec3<float> lane_v3(const uint8_t* frame, int32_t offset, int width, uint32_t i) {
     const uint8_t* at = frame + offset + i * 4;
-    return {load_f(at), load_f(at + width * 4), load_f(at + 2 * width * 4)};
+    return {frame_load_f(at), frame_load_f(at + width * 4), frame_load_f(at + 2 * width * 4)};
 }
 
 class CallerView final : public interp::GroupHooks<float> {
@@ -100,9 +90,9 @@ void group_reflection(uint8_t* frame, void* state, uint32_t) {
         const ref::Vec3<float> r = interp::reflection_direction(lane_v3(frame, p.caller_I.offset, w, i),
                                                                 lane_v3(frame, p.caller_N.offset, w, i),
                                                                 lane_v3(frame, ng.offset, w, i));
-        store_f(out + i * 4, r.x);
-        store_f(out + (w + i) * 4, r.y);
-        store_f(out + (2 * w + i) * 4, r.z);
+        frame_store_f(out + i * 4, r.x);
+        frame_store_f(out + (w + i) * 4, r.y);
+        frame_store_f(out + (2 * w + i) * 4, r.z);
     }
 }
 
