@@ -33,11 +33,20 @@ set(SLJIT_GOLDEN_GRID 13x7)
 set(SLJIT_GOLDEN_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${SLJIT_GOLDEN_OUT})
 
-# sljit_golden(NAME SHADER [DOUBLE_TOL t] [ARGS sljit-run-arguments…]): the tests golden/NAME
-# (float interpreter; the one that SLJIT_BLESS=1 rewrites) and golden64/NAME (the double
-# interpreter against the same reference; never blesses).
+# The JIT targets each case also runs on (golden-avx2/NAME, golden-avx512/NAME): they must
+# give the float interpreter's bits, so their tolerance is the float one (measured: 0). A CPU
+# without the target skips the test ("this CPU has no avx512").
+set(SLJIT_GOLDEN_JIT_TARGETS)
+if(TARGET sljit_x86)
+    set(SLJIT_GOLDEN_JIT_TARGETS avx2 avx512)
+endif()
+
+# sljit_golden(NAME SHADER [DOUBLE_TOL t] [NO_JIT reason] [ARGS sljit-run-arguments…]): the
+# tests golden/NAME (float interpreter; the one that SLJIT_BLESS=1 rewrites), golden64/NAME
+# (the double interpreter against the same reference; never blesses) and golden-TARGET/NAME
+# for each JIT target, unless NO_JIT says why the JIT does not run the case.
 function(sljit_golden NAME SHADER)
-    cmake_parse_arguments(G "" "DOUBLE_TOL" "ARGS" ${ARGN})
+    cmake_parse_arguments(G "" "DOUBLE_TOL;NO_JIT" "ARGS" ${ARGN})
     if(NOT G_DOUBLE_TOL)
         set(G_DOUBLE_TOL ${SLJIT_GOLDEN_DOUBLE_TOL})
     endif()
@@ -52,6 +61,16 @@ function(sljit_golden NAME SHADER)
                      --tol ${G_DOUBLE_TOL} -- ${run} --backend interp64)
     # Blessing writes the reference the double test reads: run the float test first.
     set_tests_properties(golden64/${NAME} PROPERTIES DEPENDS golden/${NAME})
+    if(G_NO_JIT)
+        return()
+    endif()
+    foreach(target IN LISTS SLJIT_GOLDEN_JIT_TARGETS)
+        add_test(NAME golden-${target}/${NAME}
+                 COMMAND golden_check --ref ${ref} --out ${SLJIT_GOLDEN_OUT}/${NAME}.${target}.csv
+                         --tol ${SLJIT_GOLDEN_FLOAT_TOL} -- ${run} --backend ${target})
+        set_tests_properties(golden-${target}/${NAME} PROPERTIES DEPENDS golden/${NAME}
+                             SKIP_REGULAR_EXPRESSION "this CPU has no ${target}")
+    endforeach()
 endfunction()
 
 # The comparer's failure path end to end: matte's run against constant's table must be
@@ -176,5 +195,7 @@ sljit_golden(seed_envir_on_plastic ${STD}/plastic.sl ARGS ${SURFACE_VARS}
 # prepainted reads wavy's oldP by message passing; its map monasmile.tx is missing on purpose
 # (the seed hard-wires the name): one warning, then the fill value 0, so Ci is 0 and P pins
 # the displacement.
-sljit_golden(seed_prepainted_with_wavy ${SEED}/prepainted.sl ARGS --vars Ci,P ${LIGHTS}
+sljit_golden(seed_prepainted_with_wavy ${SEED}/prepainted.sl
+             NO_JIT "message passing between the stages of a group does not run on the x86 JIT yet"
+             ARGS --vars Ci,P ${LIGHTS}
              --displacement ${PROJECT_SOURCE_DIR}/${SEED}/wavy.sl)
