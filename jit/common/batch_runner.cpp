@@ -331,7 +331,8 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         const auto* var = batch.find(p.fn.slots[o.slot].name);
         direct = direct && (!var || var->components == o.comps);
     }
-    std::vector<std::vector<float>> staged(direct ? 0 : p.io.outputs.size());
+    // Staging needs no zeroing: every block writes its points of every output.
+    std::vector<std::unique_ptr<float[]>> staged(direct ? 0 : p.io.outputs.size());
     std::vector<ComponentCopy> outputs;
     for (size_t o = 0; o < p.io.outputs.size(); ++o) {
         const BlockCopy& c = p.io.outputs[o];
@@ -339,8 +340,8 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         if (direct) {
             data = batch.add(p.fn.slots[c.slot].name, c.comps).data.data();
         } else {
-            staged[o].resize(size_t(c.comps) * n);
-            data = staged[o].data();
+            staged[o].reset(new float[size_t(c.comps) * n]);
+            data = staged[o].get();
         }
         for (int k = 0; k < c.comps; ++k) outputs.push_back({data + size_t(k) * n, c.offset + k * w * 4});
     }
@@ -409,8 +410,11 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         else if (full == 16) write_outputs<16>(outputs, start, count, frame.get());
         else write_outputs<0>(outputs, start, count, frame.get());
     }
-    for (size_t o = 0; o < staged.size(); ++o)
-        batch.add(p.fn.slots[p.io.outputs[o].slot].name, p.io.outputs[o].comps).data.swap(staged[o]);
+    for (size_t o = 0; o < staged.size(); ++o) {
+        const BlockCopy& c = p.io.outputs[o];
+        std::vector<float>& data = batch.add(p.fn.slots[c.slot].name, c.comps).data;
+        if (n) std::memcpy(data.data(), staged[o].get(), size_t(c.comps) * n * 4);
+    }
     if (options.warnings) options.warnings->insert(options.warnings->end(), st.warnings.begin(), st.warnings.end());
     return errors;
 }
