@@ -14,3 +14,11 @@ if(TARGET sljit_runtime_simd)
                           GTest::gtest_main)
     gtest_discover_tests(sljit_kernel_stability_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The same cases through every x86 JIT target the CPU runs, against the float interpreter's
+# bits (through tools/backends.h, as sljit run picks a backend).
+if(TARGET sljit_x86 AND TARGET sljit_cli)
+    add_executable(sljit_jit_stability_tests jit_stability_test.cpp)
+    target_link_libraries(sljit_jit_stability_tests PRIVATE sljit_stability_cases sljit_cli GTest::gtest_main)
+    gtest_discover_tests(sljit_jit_stability_tests DISCOVERY_TIMEOUT 60)
+endif()
