@@ -205,7 +205,7 @@ Outcome run_file(const std::string& path, bool bless) {
         if (c->module.functions.empty()) {
             outcome.report += "the file defines no shader to run\n";
         } else {
-            outcome.report += run_shader_test(c->module.functions.front(), spec.run, outcome.notes);
+            outcome.report += run_shader_test(c->module, spec.run, outcome.notes);
         }
     }
     outcome.passed = outcome.report.empty();

@@ -121,6 +121,22 @@ bool parse_run_line(const std::string& line, RunSpec& spec, bool& handled, std::
             error = "//! tol: wants a number";
             return false;
         }
+    } else if (line.rfind("light:", 0) == 0) {
+        auto words = split(value("light:"), ' ');
+        if (words.empty()) {
+            error = "//! light: wants a light shader's name, then name=value settings";
+            return false;
+        }
+        RunSpec::Light light{words[0], {}};
+        for (size_t k = 1; k < words.size(); ++k) {
+            size_t eq = words[k].find('=');
+            if (eq == std::string::npos || eq == 0) {
+                error = "//! light: settings are name=value, not '" + words[k] + "'";
+                return false;
+            }
+            light.sets.emplace_back(words[k].substr(0, eq), words[k].substr(eq + 1));
+        }
+        spec.lights.push_back(std::move(light));
     } else if (line.rfind("targets:", 0) == 0) {
         spec.targets = split(value("targets:"), ' ');
     } else if (line.rfind("at:", 0) == 0) {
@@ -136,18 +152,49 @@ bool parse_run_line(const std::string& line, RunSpec& spec, bool& handled, std::
     return true;
 }
 
-std::string run_shader_test(const ir::Function& fn, const RunSpec& spec, std::string& notes) {
-    cli::GridSize grid{spec.width, spec.height};
-    interp::RunOptions opts;
-    for (const auto& [name, text] : spec.sets) {
+// `sets` parsed against `fn`'s parameters, as sljit run --set does.
+std::string bind(const ir::Function& fn, const std::vector<std::pair<std::string, std::string>>& sets,
+                 const char* what, ParamMap& out) {
+    for (const auto& [name, text] : sets) {
         std::string error;
         interp::ParamValue v;
-        if (!cli::parse_param_value(fn, name, text, v, error)) return "//! set: " + error + "\n";
-        opts.params[name] = v;
+        if (!cli::parse_param_value(fn, name, text, v, error)) return std::string(what) + error + "\n";
+        out[name] = v;
+    }
+    return "";
+}
+
+std::string run_shader_test(const ir::Module& module, const RunSpec& spec, std::string& notes) {
+    // With lights, the surface is the file's first shader that is not a light.
+    const ir::Function* first = &module.functions.front();
+    if (!spec.lights.empty())
+        for (const ir::Function& f : module.functions)
+            if (f.kind != ir::ShaderKind::Light) {
+                first = &f;
+                break;
+            }
+    const ir::Function& fn = *first;
+    cli::GridSize grid{spec.width, spec.height};
+    interp::RunOptions opts;
+    if (std::string e = bind(fn, spec.sets, "//! set: ", opts.params); !e.empty()) return e;
+    Group group;
+    for (const RunSpec::Light& l : spec.lights) {
+        const ir::Function* light = nullptr;
+        for (const ir::Function& f : module.functions)
+            if (f.name == l.shader && f.kind == ir::ShaderKind::Light) light = &f;
+        if (!light) return "//! light: the file has no light shader named " + l.shader + "\n";
+        GroupShader s{*light, {}};
+        if (std::string e = bind(*light, l.sets, "//! light: ", s.params); !e.empty()) return e;
+        group.lights.push_back(std::move(s));
+    }
+    if (!spec.lights.empty()) {
+        group.surface = GroupShader{fn, std::move(opts.params)};
+        opts.params.clear();
     }
     auto run_on = [&](const std::string& backend, Batch& batch) -> std::string {
         std::vector<std::string> errors;
-        auto shader = cli::compile_for_backend(backend, fn, errors);
+        auto shader = spec.lights.empty() ? cli::compile_for_backend(backend, fn, errors)
+                                          : cli::compile_group_for_backend(backend, group, errors);
         if (shader) errors = shader->run(batch, opts);
         return errors.empty() ? "" : backend + ": " + errors.front() + "\n";
     };
