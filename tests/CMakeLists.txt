@@ -40,6 +40,13 @@ set_tests_properties(cli/run_unknown_parameter PROPERTIES PASS_REGULAR_EXPRESSIO
     "shader \"matte\" has no parameter \"Kx\" \\(it has: Ka, Kd\\)")
 add_test(NAME cli/run_bad_grid COMMAND sljit run ${SHADERS}/matte.sl --grid 0x4)
 set_tests_properties(cli/run_bad_grid PROPERTIES WILL_FAIL TRUE)
+# --target auto picks the widest JIT target the CPU runs (or the interpreter): plastic under a
+# light gives the interpreter's numbers whichever it is.
+add_test(NAME cli/run_target_auto COMMAND sljit run ${SHADERS}/plastic.sl --grid 3x1 --target auto
+         --light ${SHADERS}/pointlight.sl:intensity=2 --vars Ci)
+set_tests_properties(cli/run_target_auto PROPERTIES PASS_REGULAR_EXPRESSION "\n1,0,2,2,2\n")
+add_test(NAME cli/run_target_unknown COMMAND sljit run ${SHADERS}/matte.sl --target avx3)
+set_tests_properties(cli/run_target_unknown PROPERTIES PASS_REGULAR_EXPRESSION "unknown backend 'avx3'")
 
 # Shader groups in `sljit run`: a surface with --light, --displacement, --atmosphere.
 set(LIGHTS ${PROJECT_SOURCE_DIR}/tests/shaders/lights)

@@ -85,6 +85,14 @@ std::vector<std::string> backend_names() {
     return names;
 }
 
+std::string backend_for_target(const std::string& target) {
+    if (target != "auto") return target;
+    std::string why;
+    for (const char* t : {"avx512", "avx2"})
+        if (backend_available(t, why)) return t;
+    return "interp";
+}
+
 bool backend_available(const std::string& name, std::string& why) {
     if (name == "interp" || name == "interp64") return true;
 #if SLJIT_HAVE_X86_JIT

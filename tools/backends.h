@@ -29,6 +29,10 @@ public:
 
 // Every backend name this build knows, in the order --bench reports them.
 std::vector<std::string> backend_names();
+// `--target auto|avx2|avx512`: the backend of a JIT target. auto is the widest target this
+// CPU runs (avx512, then avx2), or the float interpreter where it runs none; any other name
+// comes back as given, for backend_available to judge.
+std::string backend_for_target(const std::string& target);
 // Whether `name` can run here; when not, `why` says so (unknown name, CPU lacks the target).
 bool backend_available(const std::string& name, std::string& why);
 // Compiles `fn` for the backend; null with messages in `errors` on failure.

@@ -77,6 +77,8 @@ bool bench_option(void* ctx, int argc, char** argv, int& i, int) {
         }
     } else if (arg == "--backend") {
         a.backends.push_back(value());
+    } else if (arg == "--target") {
+        a.backends.push_back(backend_for_target(value()));
     } else if (arg == "--shader") {
         a.shader = value();
     } else if (arg == "--set") {
@@ -116,7 +118,7 @@ const char* kUsage =
     "usage: sljit --bench FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
     "                     [--set name=value]... [--light L.sl[:name=value,...]]...\n"
     "                     [--displacement D.sl[:...]] [--atmosphere A.sl[:...]]\n"
-    "                     [--backend NAME]... [--threads N]\n"
+    "                     [--backend NAME | --target auto|avx2|avx512]... [--threads N]\n"
     "                     [--repeat N] [--runs N] [--batch POINTS] [--no-specialize] [--json]\n";
 
 struct BackendFigures {

@@ -77,6 +77,8 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
         }
     } else if (arg == "--backend") {
         a.backend = value();
+    } else if (arg == "--target") {
+        a.backend = backend_for_target(value());
     } else if (arg == "--shader") {
         a.shader = value();
     } else if (arg == "--csv") {
@@ -115,7 +117,8 @@ bool run_option(void* ctx, int argc, char** argv, int& i, int) {
 
 const char* kUsage =
     "usage: sljit run FILE.sl [-I dir] [-D name[=value]] [--shader NAME] [--grid WxH]\n"
-    "                 [--backend interp|interp64|avx2|avx512] [--threads N] [--no-specialize]\n"
+    "                 [--backend interp|interp64|avx2|avx512 | --target auto|avx2|avx512]\n"
+    "                 [--threads N] [--no-specialize]\n"
     "                 [--set name=value]... [--vars Ci,Oi,...]\n"
     "                 [--csv out.csv] [-o out.exr] [--seed N] [--light L.sl[:name=value,...]]...\n"
     "                 [--displacement D.sl[:...]] [--atmosphere A.sl[:...]]\n";
