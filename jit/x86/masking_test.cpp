@@ -101,6 +101,21 @@ const char* const kShaders[] = {
         }
         Ci = color(n, i, j);
     })",
+    // masked stores keep the other lanes' bits (-0 here) and are read back at once, every
+    // iteration: AVX2 stores them as load, blend, store
+    R"(surface masked_slots() {
+        float a = -0.0 * s, i;
+        color c = color(-0.0);
+        for (i = 0; i < 3; i += 1) {
+            if (s > 0.5) {
+                a = a + s;
+                c = c + color(t, a, i);
+            }
+            if (t > 0.4) c = c * 0.5;
+        }
+        Ci = c;
+        Oi = color(a);
+    })",
 };
 
 class MaskingTest : public ::testing::TestWithParam<Target> {};
