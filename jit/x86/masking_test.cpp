@@ -102,7 +102,7 @@ const char* const kShaders[] = {
         Ci = color(n, i, j);
     })",
     // masked stores keep the other lanes' bits (-0 here) and are read back at once, every
-    // iteration: AVX2 stores them as load, blend, store
+    // iteration: the JIT stores them as load, blend, plain store
     R"(surface masked_slots() {
         float a = -0.0 * s, i;
         color c = color(-0.0);

@@ -92,21 +92,19 @@ jit::Vec X86Ops::load(int32_t offset) {
 void X86Ops::store(int32_t offset, jit::Vec v) { cc_.vmovups(frame(offset), vec(v)); }
 
 // The frame is the running thread's own and every slot of it is valid memory, so a masked
-// store to it can rewrite the unmasked lanes with their old bits. Slots are read back soon
-// after they are stored, and a load cannot take its data from a vmaskmovps store in flight
-// (measured on this project's AMD Zen 4: ~6 cycles more per store and reload); from a
-// plain store it can. vblendvps selects on the sign bit, as vmaskmovps does.
-void X86Ops::blend_into_frame(int32_t offset, Vec v, Vec m) {
+// store to it can rewrite the other lanes with their old bits. Slots are read back soon
+// after they are stored, and a load cannot take its data from a vmaskmovps or {k} store
+// in flight (measured on this project's AMD Zen 4: several cycles more per store and
+// reload); from a plain store it can. vblendvps selects on the sign bit, as vmaskmovps.
+void X86Ops::blend_into_frame(int32_t offset, Vec v, jit::Mask m) {
     Vec merged = new_vec();
     cc_.vmovups(merged, frame(offset));
-    cc_.vblendvps(merged, merged, v, m);
+    if (avx512_) cc_.k(kmask(m)).vblendmps(merged, merged, v); // k ? v : old
+    else cc_.vblendvps(merged, merged, v, vmask(m));
     cc_.vmovups(frame(offset), merged);
 }
 
-void X86Ops::store_masked(int32_t offset, jit::Vec v, jit::Mask m) {
-    if (avx512_) cc_.k(kmask(m)).vmovups(frame(offset), vec(v));
-    else blend_into_frame(offset, vec(v), vmask(m));
-}
+void X86Ops::store_masked(int32_t offset, jit::Vec v, jit::Mask m) { blend_into_frame(offset, vec(v), m); }
 
 jit::Mask X86Ops::load_mask(int32_t offset) {
     Vec v = new_vec();
@@ -129,12 +127,12 @@ void X86Ops::store_mask(int32_t offset, jit::Mask m) {
 
 void X86Ops::store_mask_masked(int32_t offset, jit::Mask v, jit::Mask m) {
     if (!avx512_) {
-        blend_into_frame(offset, vmask(v), vmask(m));
+        blend_into_frame(offset, vmask(v), m);
         return;
     }
     Vec bits = new_vec();
     cc_.vpmovm2d(bits, kmask(v));
-    cc_.k(kmask(m)).vmovups(frame(offset), bits);
+    blend_into_frame(offset, bits, m);
 }
 
 jit::Ptr X86Ops::load_ptr(int32_t offset) {

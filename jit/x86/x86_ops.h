@@ -84,7 +84,7 @@ private:
     Vec& vmask(jit::Mask m) { return vmasks_[m.id]; }
     KReg& kmask(jit::Mask m) { return kmasks_[m.id]; }
     Mem frame(int32_t offset) const;
-    void blend_into_frame(int32_t offset, Vec v, Vec m); // AVX2 masked frame store: lanes of m
+    void blend_into_frame(int32_t offset, Vec v, jit::Mask m); // masked frame store: lanes of m
     Vec all_ones(); // AVX2: every bit set
     KReg k_all();   // AVX-512: every lane set
     Gp mask_bits(jit::Mask m); // one bit per lane in a general register
