@@ -5,6 +5,7 @@
 // (fmax b, a = a > b ? a : b), and min_nan_to_b likewise.
 #include "jit/common/lowering.h"
 
+#include "runtime/ref/explog.h"
 #include "runtime/ref/filterstep.h"
 #include "runtime/ref/trig.h"
 #include "runtime/ref/types.h"
@@ -22,7 +23,7 @@ bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.
 // A triple as three registers.
 using V3 = std::array<Vec, 3>;
 
-// Also the arithmetic runtime/ref/trig.h's algorithms run on (V, M, and the ops it names).
+// Also the arithmetic runtime/ref/trig.h's and explog.h's algorithms run on (V, M, and the ops it names).
 class InlineMath {
 public:
     using V = Vec;
@@ -43,7 +44,11 @@ public:
     Mask le(Vec a, Vec b) { return o_.compare(CmpOp::Le, a, b); }
     Mask gt(Vec a, Vec b) { return o_.compare(CmpOp::Gt, a, b); }
     Mask ge(Vec a, Vec b) { return o_.compare(CmpOp::Ge, a, b); }
+    Mask ne(Vec a, Vec b) { return o_.compare(CmpOp::Ne, a, b); }
     Vec sel(Mask m, Vec a, Vec b) { return o_.select(m, a, b); }
+    Vec pow2i(Vec n) { return o_.pow2i(n); }
+    Vec exponent_field(Vec x) { return o_.exponent_field(x); }
+    Vec with_exponent(Vec x, uint32_t e) { return o_.with_exponent(x, e); }
     Vec dot(const V3& a, const V3& b) { return add(add(mul(a[0], b[0]), mul(a[1], b[1])), mul(a[2], b[2])); }
 
     Vec sign(Vec x) { return sel(gt(x, k(0)), k(1), sel(lt(x, k(0)), k(-1), k(0))); }
@@ -64,6 +69,8 @@ public:
     Vec clamp(Vec x, Vec lo, Vec hi) { return sel(gt(x, lo), min_nan_to_b(x, hi), lo); } // ref::clamp
     Vec mix(Vec a, Vec b, Vec t) { return add(mul(sub(k(1), t), a), mul(t, b)); }
     Vec sqrt(Vec x) { return o_.unary(UnaryOp::Sqrt, max_nan_to_b(x, k(0))); }
+    // ref::safe_log: the input clamped to the smallest normal float (NaN included).
+    Vec log(Vec x) { return ref::log_of(*this, max_nan_to_b(x, k(ref::kSmallestNormal))); }
     Vec inversesqrt(Vec x) { return sel(gt(x, k(0)), div(k(1), o_.unary(UnaryOp::Sqrt, x)), k(0)); }
     Vec length(const V3& v) { return o_.unary(UnaryOp::Sqrt, dot(v, v)); }
     // ref::normalize: rescale by 2^-80 when the squared length overflows; (0,0,0) below the
@@ -231,6 +238,12 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
     if (name == "step.f.ff") return one(m.step(f(0), f(1)));
     if (name == "smoothstep.f.fff") return one(m.smoothstep(f(0), f(1), f(2)));
     if (name == "sqrt.f.f") return one(m.sqrt(f(0)));
+    if (name == "exp.f.f") return one(ref::exp_of(m, f(0)));
+    if (name == "log.f.f") return one(m.log(f(0)));
+    if (name == "log.f.ff") { // ref::safe_log(x, base): safe_div(log x, log base), base 1 gives 0
+        Vec den = m.log(f(1));
+        return one(m.sel(ops_.compare(CmpOp::Eq, den, m.k(0)), m.k(0), m.div(m.log(f(0)), den)));
+    }
     if (name == "inversesqrt.f.f") return one(m.inversesqrt(f(0)));
     if (name == "length.f.v") return one(m.length(v(0)));
     if (name == "distance.f.pp") {

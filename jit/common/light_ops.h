@@ -46,6 +46,9 @@ public:
     Vec fma(Vec a, Vec b, Vec c) override { return ops_.fma(a, b, c); }
     Mask compare(CmpOp op, Vec a, Vec b) override { return ops_.compare(op, a, b); }
     Vec select(Mask m, Vec a, Vec b) override { return ops_.select(m, a, b); }
+    Vec pow2i(Vec n) override { return ops_.pow2i(n); }
+    Vec exponent_field(Vec x) override { return ops_.exponent_field(x); }
+    Vec with_exponent(Vec x, uint32_t e) override { return ops_.with_exponent(x, e); }
 
     Mask mask_const(bool value) override { return ops_.mask_const(value); }
     Mask mask_binary(MaskOp op, Mask a, Mask b) override { return ops_.mask_binary(op, a, b); }

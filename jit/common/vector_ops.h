@@ -78,6 +78,13 @@ public:
     virtual Mask compare(CmpOp op, Vec a, Vec b) = 0;
     virtual Vec select(Mask m, Vec a, Vec b) = 0; // per lane m ? a : b
 
+    // Exponent bits, for exp and log (runtime/ref/explog.h): pow2i(n) = 2^n for an integral
+    // n in [-126, 127]; exponent_field(x) = x's biased exponent bits as a float (0..255);
+    // with_exponent(x, e) = x with its exponent bits replaced by e < 256.
+    virtual Vec pow2i(Vec n) = 0;
+    virtual Vec exponent_field(Vec x) = 0;
+    virtual Vec with_exponent(Vec x, uint32_t e) = 0;
+
     virtual Mask mask_const(bool value) = 0;
     virtual Mask mask_binary(MaskOp op, Mask a, Mask b) = 0;
     virtual Mask mask_not(Mask a) = 0;

@@ -2,6 +2,7 @@
 // SPEC.md's edge cases from runtime/ref/math.h.
 #include "jit/interp/builtins.h"
 
+#include "runtime/ref/explog.h"
 #include "runtime/ref/math.h"
 #include "runtime/ref/trig.h"
 
@@ -43,23 +44,24 @@ template <typename T> void add_math_builtins(BuiltinTable<T>& t) {
     constexpr T kPi = std::numbers::pi_v<T>;
     unary(t, "radians.f.f", [kPi](T x) { return x * (kPi / T(180)); });
     unary(t, "degrees.f.f", [kPi](T x) { return x * (T(180) / kPi); });
-    // Float runs sljit's own sin, cos and tan (runtime/ref/trig.h), which the JIT reproduces
+    // Float runs sljit's own sin, cos, tan (runtime/ref/trig.h) and exp (explog.h), which the JIT reproduces
     // bit for bit; double keeps the library's, the accuracy reference.
     if constexpr (std::is_same_v<T, float>) {
         unary(t, "sin.f.f", [](T x) { return ref::sin_f(x); });
         unary(t, "cos.f.f", [](T x) { return ref::cos_f(x); });
         unary(t, "tan.f.f", [](T x) { return ref::tan_f(x); });
+        unary(t, "exp.f.f", [](T x) { return ref::exp_f(x); }); // log is ref::safe_log's
     } else {
         unary(t, "sin.f.f", [](T x) { return std::sin(x); });
         unary(t, "cos.f.f", [](T x) { return std::cos(x); });
         unary(t, "tan.f.f", [](T x) { return std::tan(x); });
+        unary(t, "exp.f.f", [](T x) { return std::exp(x); });
     }
     unary(t, "asin.f.f", [](T x) { return ref::safe_asin(x); });
     unary(t, "acos.f.f", [](T x) { return ref::safe_acos(x); });
     unary(t, "atan.f.f", [](T x) { return std::atan(x); });
     binary(t, "atan.f.ff", [](T y, T x) { return ref::safe_atan2(y, x); });
     binary(t, "pow.f.ff", [](T x, T y) { return ref::safe_pow(x, y); });
-    unary(t, "exp.f.f", [](T x) { return std::exp(x); });
     unary(t, "sqrt.f.f", [](T x) { return ref::safe_sqrt(x); });
     unary(t, "inversesqrt.f.f", [](T x) { return ref::safe_inversesqrt(x); });
     unary(t, "log.f.f", [](T x) { return ref::safe_log(x); });

@@ -3,6 +3,7 @@
 #include "jit/x86/test_support.h"
 #include "tools/grid.h"
 
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -47,6 +48,8 @@ const char* const kShaders[] = {
     "surface directions() { Ci = color normalize(P); Oi = color faceforward(N, I); }",
     "surface more_directions() { Ci = color reflect(I, N); Oi = color faceforward(N, I, P); }",
     "surface triples() { Ci = clamp(color(s, t, u), color(0), color(1)); Oi = mix(color(s), color(t), color(u, s, t)); }",
+    // exp, log and log(x, base): overflow, underflow, denormals, ±inf, NaN; log's clamp of x ≤ 0.
+    "surface explog() { Ci = color(exp(s), exp(-t), log(s)); Oi = color(log(t), log(s, t), exp(u * 0.01)); }",
     // sin, cos and tan: the fast path, and the wide lanes (huge, ±inf, NaN) among them.
     "surface trig() { Ci = color(sin(s), cos(s), sin(u)); Oi = color(cos(u), sin(t * 1e-3), cos(t * 1e4)); }",
     // One operand in several regions: each region's calls share their own reduction.
@@ -94,6 +97,21 @@ TEST_P(InlineBuiltinsTest, TrigBitExactOverItsRange) {
     auto& s = batch.add("s", 1);
     for (size_t i = 0; i < xs.size(); ++i) s.at(0, i) = xs[i];
     ir::Function fn = compile_shader("surface sweep() { Ci = color(sin(s), cos(s), sin(-s)); Oi = color(cos(-s), tan(s), tan(-s)); }");
+    EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
+}
+
+// exp and log over a sweep of arguments covering their whole finite range: exp from below its
+// underflow (denormal results) to beyond its overflow by small steps, log over every binade
+// (about 25 floats in each).
+TEST_P(InlineBuiltinsTest, ExpLogBitExactOverTheirRange) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    std::vector<float> xs;
+    for (int i = 0; i < 8001; ++i) xs.push_back(-110.0f + 0.025f * float(i) + 1e-4f * float(i % 13));
+    for (uint32_t bits = 1; bits < 0x7f800000u; bits += 0x51e1fu) xs.push_back(std::bit_cast<float>(bits));
+    Batch batch(xs.size());
+    auto& s = batch.add("s", 1);
+    for (size_t i = 0; i < xs.size(); ++i) s.at(0, i) = xs[i];
+    ir::Function fn = compile_shader("surface sweep() { Ci = color(exp(s), exp(-s), log(s)); Oi = color(log(-s), log(s, 2), exp(s * 1e-3)); }");
     EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
 }
 

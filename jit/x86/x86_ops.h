@@ -49,6 +49,11 @@ public:
     jit::Mask compare(jit::CmpOp op, jit::Vec a, jit::Vec b) override;
     jit::Vec select(jit::Mask m, jit::Vec a, jit::Vec b) override;
 
+    // Exponent bits (x86_ops_bits.cpp).
+    jit::Vec pow2i(jit::Vec n) override;
+    jit::Vec exponent_field(jit::Vec x) override;
+    jit::Vec with_exponent(jit::Vec x, uint32_t e) override;
+
     jit::Mask mask_const(bool value) override;
     jit::Mask mask_binary(jit::MaskOp op, jit::Mask a, jit::Mask b) override;
     jit::Mask mask_not(jit::Mask a) override;

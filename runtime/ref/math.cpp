@@ -1,6 +1,8 @@
 // SL's scalar and geometric math with SPEC.md's edge cases; see math.h for the contracts.
 #include "runtime/ref/math.h"
 
+#include "runtime/ref/explog.h"
+
 #include <cmath>
 #include <type_traits>
 
@@ -38,8 +40,12 @@ template <typename T> T safe_asin(T x) {
     return std::asin(clamp(x, T(-1), T(1)));
 }
 
+// Float is sljit's own log (explog.h), which the JIT reproduces bit for bit; double keeps the
+// library's, the accuracy reference.
 template <typename T> T safe_log(T x) {
-    return std::log(max_nan_to_b(x, T(kSmallestNormal)));
+    const T clamped = max_nan_to_b(x, T(kSmallestNormal));
+    if constexpr (std::is_same_v<T, float>) return log_f(clamped);
+    else return std::log(clamped);
 }
 
 template <typename T> T safe_log(T x, T base) {
