@@ -63,9 +63,20 @@ public:
         if (!report_.errors.empty()) return;
         fold_params();
         if (o_.outputs) drop_outputs();
-        if (o_.pow_to_multiplies) rewrite_pows();
-        // Folding may expose dead code and dead code removal may expose folds; two rounds
-        // reach the fixed point on everything we have seen, and each round is cheap.
+        fold_and_sweep();
+        // After folding: an exponent computed from bound parameters (the prelude's
+        // specular takes pow(…, 1 / roughness)) is a constant only now.
+        if (o_.pow_to_multiplies) {
+            const int before = report_.pow_rewrites;
+            rewrite_pows();
+            if (report_.pow_rewrites != before) fold_and_sweep();
+        }
+    }
+
+private:
+    // Folding may expose dead code and dead code removal may expose folds; two rounds
+    // reach the fixed point on everything we have seen, and each round is cheap.
+    void fold_and_sweep() {
         for (int round = 0; round < 2; ++round) {
             bool changed = passes::run_fold(fn_);
             changed = passes::run_dce(fn_) || changed;
@@ -73,7 +84,6 @@ public:
         }
     }
 
-private:
     void check_bindings() {
         for (const auto& [name, b] : o_.params) {
             SlotId s = fn_.find_slot(name);

@@ -142,6 +142,16 @@ TEST(Link, PowBySmallIntegersBecomesMultipliesWithinTheirRoundings) {
     }
 }
 
+// The exponent is constant only once the bound parameter folds: plastic's specular takes
+// pow(…, 1 / roughness), and 1 / 0.1 rounds to 10 in float.
+TEST(Link, PowByAnExponentComputedFromBoundParametersBecomesMultiplies) {
+    ir::Function fn = compile("surface p(float roughness = 0.1) { Ci = pow(s, 1 / roughness); }");
+    LinkReport r = link_shader(fn, LinkOptions{});
+    ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+    EXPECT_EQ(r.pow_rewrites, 1);
+    EXPECT_FALSE(calls(fn, "pow.f.ff"));
+}
+
 TEST(Link, PowWithANonIntegerOrLargeExponentStays) {
     ir::Function fn = compile("surface p(float e = 2.5) { Ci = pow(s, e) + pow(t, 40); }");
     LinkReport r = link_shader(fn, LinkOptions{});
