@@ -17,8 +17,9 @@
 //   (exact), log(1 + f) by the Cephes logf.c polynomial, plus e·ln2 in the same two parts.
 //   +inf gives +inf.
 //
-// Error against the double library (explog_test.cpp, every 7th float of the finite range):
-// see kExpMaxUlp and kLogMaxUlp there.
+// Error against the double library (explog_test.cpp, every float checked): exp at most
+// 0.991 ULP of the exact value wherever it is finite and nonzero (0.9903 at 70.40), log at
+// most 0.83 ULP over the positive normals (0.8291 at 0.7000).
 #pragma once
 
 #include <limits>

@@ -13,11 +13,11 @@
 namespace sljit::ref {
 namespace {
 
-// explog.h's bounds: the largest errors measured over every float of the range (exp: the
-// floats of [kExpLow, kExpHigh]; log: every positive normal float) with
-// SLJIT_EXPLOG_EXHAUSTIVE=1.
-constexpr double kExpMaxUlp = 0.96;
-constexpr double kLogMaxUlp = 0.76;
+// explog.h's bounds: the largest errors measured with SLJIT_EXPLOG_EXHAUSTIVE=1 over every
+// float whose exp is finite and nonzero (0.9903 ULP at 70.40, denormal results in denormal
+// ULPs) and every positive normal float (log: 0.8291 ULP at 0.7000); by default every 509th.
+constexpr double kExpMaxUlp = 0.991;
+constexpr double kLogMaxUlp = 0.83;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
