@@ -145,19 +145,20 @@ std::vector<std::pair<uint32_t, uint32_t>> block_clears(const ShaderProgram& p, 
     return clears;
 }
 
-// One component's block copy between the batch (component-major over n points: this
-// component's data) and the frame (W floats at `offset`).
+// One component's block copy between the frame (W floats at `offset`) and `data`: the
+// batch's component (the batch is component-major, so a block's points are contiguous), or
+// a fixed image of W lanes.
 struct ComponentCopy {
-    float* batch;
+    float* data;
     int32_t offset;
 };
 
 // The planned globals resolved against this run's batch: varying ones copied per block;
-// uniform and missing ones (interp::run: point 0, else 0 and Cs, Os 1) the same W-lane
-// image every block, at `offset`.
+// uniform and missing ones (interp::run: point 0, else 0 and Cs, Os 1) from the same W
+// lanes per component in `images` every block.
 struct Inputs {
-    std::vector<ComponentCopy> varying;
-    std::vector<std::pair<int32_t, std::vector<float>>> fixed;
+    std::vector<ComponentCopy> varying, fixed;
+    std::vector<std::vector<float>> images;
 };
 
 Inputs resolve_inputs(const ShaderProgram& p, Batch& batch) {
@@ -165,15 +166,15 @@ Inputs resolve_inputs(const ShaderProgram& p, Batch& batch) {
     Inputs in;
     for (const BlockCopy& c : p.io.inputs) {
         Batch::Variable* var = batch.find(p.fn.slots[c.slot].name);
-        if (var && !c.uniform) {
-            for (int k = 0; k < c.comps; ++k)
+        for (int k = 0; k < c.comps; ++k) {
+            if (var && !c.uniform) {
                 in.varying.push_back({var->data.data() + size_t(k) * batch.count(), c.offset + k * w * 4});
-            continue;
+                continue;
+            }
+            const float x = !var ? c.missing : batch.count() ? var->at(k, 0) : 0.0f;
+            in.images.emplace_back(size_t(w), x);
+            in.fixed.push_back({in.images.back().data(), c.offset + k * w * 4}); // kept when `images` grows
         }
-        std::vector<float> lanes;
-        for (int k = 0; k < c.comps; ++k)
-            lanes.insert(lanes.end(), size_t(w), !var ? c.missing : batch.count() ? var->at(k, 0) : 0.0f);
-        in.fixed.push_back({c.offset, std::move(lanes)});
     }
     return in;
 }
@@ -182,18 +183,18 @@ Inputs resolve_inputs(const ShaderProgram& p, Batch& batch) {
 // copies inline as vector moves; 0 for the tail, whose other lanes are zeroed.
 template <uint32_t Lanes>
 void read_inputs(const Inputs& in, int w, size_t start, uint32_t count, uint8_t* frame) {
-    const size_t live = Lanes ? Lanes : count;
+    const size_t live = Lanes ? Lanes : count, lanes = Lanes ? Lanes : size_t(w);
     for (const ComponentCopy& c : in.varying) {
-        std::memcpy(frame + c.offset, c.batch + start, live * 4);
+        std::memcpy(frame + c.offset, c.data + start, live * 4);
         if (!Lanes) std::memset(frame + c.offset + live * 4, 0, (size_t(w) - live) * 4);
     }
-    for (const auto& [offset, lanes] : in.fixed) std::memcpy(frame + offset, lanes.data(), lanes.size() * 4);
+    for (const ComponentCopy& c : in.fixed) std::memcpy(frame + c.offset, c.data, lanes * 4);
 }
 
 template <uint32_t Lanes>
 void write_outputs(const std::vector<ComponentCopy>& out, size_t start, uint32_t count, const uint8_t* frame) {
     const size_t live = Lanes ? Lanes : count;
-    for (const ComponentCopy& c : out) std::memcpy(c.batch + start, frame + c.offset, live * 4);
+    for (const ComponentCopy& c : out) std::memcpy(c.data + start, frame + c.offset, live * 4);
 }
 
 // The entry mask: the block's live lanes set, the others clear.
