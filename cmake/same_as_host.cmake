@@ -16,11 +16,12 @@ execute_process(COMMAND ${HOST_SLJIT} ${ARGS}
 execute_process(COMMAND ${EMULATOR} ${TARGET_SLJIT} ${ARGS}
     OUTPUT_VARIABLE target_out ERROR_VARIABLE target_err RESULT_VARIABLE target_status)
 
-# The AArch64 build is the core only (no OpenImageIO), so a texture lookup warns there that it
-# has no texture service, while the host warns that the file is missing: both use the fill
-# value, so those warning lines are left out of the comparison; every other line counts.
+# The AArch64 build is the core only (no OpenImageIO), so a texture, environment or shadow
+# lookup warns there that it has no texture service, while the host warns that the file is
+# missing or unnamed: both use the fill value, so those warning lines are left out of the
+# comparison; every other line counts.
 foreach(side host target)
-    string(REGEX REPLACE "sljit run: warning: [^\n]*texture[^\n]*\n" ""
+    string(REGEX REPLACE "sljit run: warning: [^\n]*(texture|environment|shadow)[^\n]*\n" ""
         ${side}_err "${${side}_err}")
 endforeach()
 
