@@ -136,7 +136,8 @@ ExprPtr Parser::discard_postfix_value(ExprPtr e) {
 
 ExprPtr Parser::parse_unary() {
     SourceLoc loc = peek().loc;
-    if (at(TokenKind::PlusPlus) || at(TokenKind::MinusMinus)) {
+    if (at(TokenKind::PlusPlus) || at(TokenKind::MinusMinus) || at(TokenKind::Minus) ||
+        at(TokenKind::Bang) || at(TokenKind::Plus)) {
         TokenKind op = peek().kind;
         next();
         if (!enter_nesting() || stopped()) {
@@ -145,17 +146,8 @@ ExprPtr Parser::parse_unary() {
         }
         ExprPtr operand = parse_unary();
         leave_nesting();
-        return make_increment(std::move(operand), op, loc, false);
-    }
-    if (at(TokenKind::Minus) || at(TokenKind::Bang) || at(TokenKind::Plus)) {
-        TokenKind op = peek().kind;
-        next();
-        if (!enter_nesting() || stopped()) {
-            leave_nesting();
-            return error_expr(loc);
-        }
-        ExprPtr operand = parse_unary();
-        leave_nesting();
+        if (op == TokenKind::PlusPlus || op == TokenKind::MinusMinus)
+            return make_increment(std::move(operand), op, loc, false);
         if (op == TokenKind::Plus) return operand;
         auto e = std::make_unique<Expr>(ExprKind::Unary, loc);
         e->op = op;

@@ -2,6 +2,8 @@
 // whole finite range (sampled densely), the edge rules, and the bits pinned across platforms.
 #include "runtime/ref/explog.h"
 
+#include "runtime/ref/test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -96,21 +98,15 @@ TEST(ExpLog, LogEdges) {
 // The algorithms' bits, pinned: every 1021st float through exp (both signs) and log (positive),
 // hashed (FNV-1a over the result bits). A deliberate change of explog.h re-pins it.
 TEST(ExpLog, SameBitsOnEveryPlatform) {
-    uint64_t hash = 1469598103934665603ull;
-    auto mix = [&hash](float f) {
-        const uint32_t b = std::bit_cast<uint32_t>(f);
-        for (int i = 0; i < 4; ++i) {
-            hash ^= (b >> (8 * i)) & 0xff;
-            hash *= 1099511628211ull;
-        }
-    };
+    test::BitHash hash;
+    auto mix = [&hash](float f) { hash.add(f); };
     for (uint32_t bits = 0; bits < 0x7f800000u; bits += 1021) {
         const float x = std::bit_cast<float>(bits);
         mix(exp_f(x));
         mix(exp_f(-x));
         if (x >= 0x1p-126f) mix(log_f(x));
     }
-    EXPECT_EQ(hash, 0xa3513f4f842bed37ull);
+    EXPECT_EQ(hash.value, 0xa3513f4f842bed37ull);
 }
 
 } // namespace

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 
@@ -36,5 +38,18 @@ template <typename T> bool finite_vec(const Vec3<T>& v) {
 inline std::mt19937 make_rng() {
     return std::mt19937(20240607u);
 }
+
+// FNV-1a over the bits of floats, byte by byte: the tests that pin an algorithm's results
+// across platforms (trig_test, explog_test) hash them with this.
+struct BitHash {
+    uint64_t value = 1469598103934665603ull;
+    void add(float f) {
+        const uint32_t b = std::bit_cast<uint32_t>(f);
+        for (int i = 0; i < 4; ++i) {
+            value ^= (b >> (8 * i)) & 0xff;
+            value *= 1099511628211ull;
+        }
+    }
+};
 
 } // namespace sljit::ref::test

@@ -2,6 +2,8 @@
 // fast path's whole range, the wide path beyond it, and the symmetries the algorithm keeps.
 #include "runtime/ref/trig.h"
 
+#include "runtime/ref/test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -119,21 +121,15 @@ TEST(Trig, SymmetriesAndSmallArguments) {
 // sin, cos and tan, hashed (FNV-1a over the result bits). x86-64 and AArch64 builds (run
 // under qemu) give this value; a deliberate change of trig.h's algorithm re-pins it.
 TEST(Trig, SameBitsOnEveryPlatform) {
-    uint64_t hash = 1469598103934665603ull;
-    auto mix = [&hash](float f) {
-        const uint32_t b = std::bit_cast<uint32_t>(f);
-        for (int i = 0; i < 4; ++i) {
-            hash ^= (b >> (8 * i)) & 0xff;
-            hash *= 1099511628211ull;
-        }
-    };
+    test::BitHash hash;
+    auto mix = [&hash](float f) { hash.add(f); };
     for (uint32_t bits = 0; bits <= std::bit_cast<uint32_t>(kTrigFastLimit); bits += 1021)
         for (float x : {std::bit_cast<float>(bits), -std::bit_cast<float>(bits)}) {
             mix(sin_f(x));
             mix(cos_f(x));
             mix(tan_f(x));
         }
-    EXPECT_EQ(hash, 0x4b0440527c87a853ull);
+    EXPECT_EQ(hash.value, 0x4b0440527c87a853ull);
 }
 
 } // namespace
