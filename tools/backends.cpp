@@ -109,6 +109,32 @@ bool backend_available(const std::string& name, std::string& why) {
     return false;
 }
 
+namespace {
+
+// The interpreter names the built-ins it lacks; the shader cannot run on it then.
+bool interp_has_builtins(const ir::Function& fn, std::vector<std::string>& errors) {
+    bool ok = true;
+    for (const std::string& m : interp::missing_builtins(fn)) {
+        errors.push_back("the interpreter has no implementation of @" + m);
+        ok = false;
+    }
+    return ok;
+}
+
+#if SLJIT_HAVE_X86_JIT
+// `compile` turns an x86 target into a shader (one function or a group).
+template <class Compile>
+std::unique_ptr<CompiledShader> compile_x86(const std::string& name, Compile compile) {
+    x86::Target t = x86::Target::Avx2;
+    x86_target(name, t);
+    std::unique_ptr<x86::Shader> shader = compile(t);
+    if (!shader) return nullptr;
+    return std::make_unique<X86Shader>(std::move(shader));
+}
+#endif
+
+} // namespace
+
 std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, const ir::Function& fn,
                                                     std::vector<std::string>& errors) {
     std::string why;
@@ -117,18 +143,11 @@ std::unique_ptr<CompiledShader> compile_for_backend(const std::string& name, con
         return nullptr;
     }
     if (name == "interp" || name == "interp64") {
-        std::vector<std::string> missing = interp::missing_builtins(fn);
-        for (const std::string& m : missing)
-            errors.push_back("the interpreter has no implementation of @" + m);
-        if (!missing.empty()) return nullptr;
+        if (!interp_has_builtins(fn, errors)) return nullptr;
         return std::make_unique<InterpShader>(fn, name == "interp64");
     }
 #if SLJIT_HAVE_X86_JIT
-    x86::Target t = x86::Target::Avx2;
-    x86_target(name, t);
-    auto shader = x86::Shader::compile(fn, t, errors);
-    if (!shader) return nullptr;
-    return std::make_unique<X86Shader>(std::move(shader));
+    return compile_x86(name, [&](x86::Target t) { return x86::Shader::compile(fn, t, errors); });
 #else
     return nullptr;
 #endif
@@ -144,24 +163,17 @@ std::unique_ptr<CompiledShader> compile_group_for_backend(const std::string& nam
     for (const std::string& e : check_group(group)) errors.push_back(e);
     if (!errors.empty()) return nullptr;
     if (name == "interp" || name == "interp64") {
-        auto check = [&](const GroupShader* s) {
-            if (!s) return;
-            for (const std::string& m : interp::missing_builtins(s->function))
-                errors.push_back("the interpreter has no implementation of @" + m);
-        };
-        check(group.displacement ? &*group.displacement : nullptr);
-        check(group.surface ? &*group.surface : nullptr);
-        check(group.atmosphere ? &*group.atmosphere : nullptr);
-        for (const GroupShader& l : group.lights) check(&l);
-        if (!errors.empty()) return nullptr;
+        bool ok = true;
+        for (const GroupShader* s : {group.displacement ? &*group.displacement : nullptr,
+                                     group.surface ? &*group.surface : nullptr,
+                                     group.atmosphere ? &*group.atmosphere : nullptr})
+            if (s) ok = interp_has_builtins(s->function, errors) && ok;
+        for (const GroupShader& l : group.lights) ok = interp_has_builtins(l.function, errors) && ok;
+        if (!ok) return nullptr;
         return std::make_unique<InterpGroupShader>(group, name == "interp64");
     }
 #if SLJIT_HAVE_X86_JIT
-    x86::Target t = x86::Target::Avx2;
-    x86_target(name, t);
-    auto shader = x86::Shader::compile_group(group, t, errors);
-    if (!shader) return nullptr;
-    return std::make_unique<X86Shader>(std::move(shader));
+    return compile_x86(name, [&](x86::Target t) { return x86::Shader::compile_group(group, t, errors); });
 #else
     return nullptr;
 #endif
