@@ -46,9 +46,14 @@ constexpr GlobalVar kVolume[] = {
     {"ncomps", F, U, false}, {"time", F, U, false}, {"dtime", F, U, false},
 };
 
+// RI Spec imagers see only P, Ci, Oi and alpha; BMRT and Aqsis also gave them the pixel's
+// position as u, v and s, t over the image (with du, dv), which film-grain and vignette
+// imagers of their collections read. Here they are the grid's (README.md, the grid).
 constexpr GlobalVar kImager[] = {
     {"P", P, V, false},   {"Ci", C, V, true},      {"Oi", C, V, true},      {"alpha", F, V, true},
-    {"ncomps", F, U, false}, {"time", F, U, false}, {"dtime", F, U, false},
+    {"u", F, V, false},   {"v", F, V, false},      {"du", F, V, false},     {"dv", F, V, false},
+    {"s", F, V, false},   {"t", F, V, false},      {"ncomps", F, U, false}, {"time", F, U, false},
+    {"dtime", F, U, false},
 };
 
 constexpr GlobalVar kTransformation[] = {
