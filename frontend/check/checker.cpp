@@ -2,6 +2,7 @@
 #include "frontend/check/checker_impl.h"
 
 #include "frontend/check/globals.h"
+#include "frontend/check/returns.h"
 
 #include <cmath>
 
@@ -198,6 +199,12 @@ void Checker::check_body(FunctionDecl& fn, Scope& outer) {
         }
     }
     if (fn.body) check_block(*fn.body, scope);
+    // A warning, not an error: PRMan-era collections have such functions whose callers never
+    // take the missing path, and the result there is defined (0, as the lowering sets it).
+    if (!is_shader && fn.body && !fn.return_type.is_void() && !fn.return_type.is_error() &&
+        can_complete(*fn.body))
+        warning(fn.loc, "function \"" + fn.name + "\" can reach its end without returning " +
+                            type_name(fn.return_type) + " (the result is then 0)");
     current_scope_ = saved_scope;
 
     function_ = saved_function;

@@ -2,6 +2,7 @@
 #include "frontend/lower/lower_impl.h"
 
 #include "frontend/check/globals.h"
+#include "frontend/check/returns.h"
 
 #include <optional>
 
@@ -41,6 +42,13 @@ ir::Type ir_type(Type t, bool varying) {
 
 Lowering::Lowering(ir::Function& fn, const FunctionDecl& shader, Diagnostics& diags)
     : fn_(fn), b_(fn), shader_(shader), diags_(diags) {}
+
+ir::ValueId Lowering::zero_of(Type t) {
+    if (t.is_triple()) return b_.constant_v3(0, 0, 0);
+    if (t.is_matrix()) return b_.constant_m44({});
+    if (t.is_string()) return b_.constant_str("");
+    return b_.constant_f(0);
+}
 
 ir::Type Lowering::symbol_type(const Symbol& s) const {
     return ir_type(s.type, s.detail == Detail::Varying);
@@ -272,8 +280,12 @@ ir::ValueId Lowering::inline_call(const Expr& call, const FunctionDecl& fn) {
         slots_[p.symbol] = slot;
     }
     ir::SlotId result = ir::kNoSlot;
-    if (!fn.return_type.is_void())
+    if (!fn.return_type.is_void()) {
         result = b_.local(fn.name + ".result", ir_type(fn.return_type, true));
+        // A path without a return gives 0 (the checker warns), the same on every backend.
+        if (fn.body && !fn.return_type.is_array() && can_complete(*fn.body))
+            b_.store(result, zero_of(fn.return_type));
+    }
     inline_stack_.push_back({&fn, result, call.loc});
     b_.begin_fnblock();
     if (fn.body) lower_block(*fn.body);

@@ -49,6 +49,7 @@ private:
     ir::SlotId local_slot(const std::string& name, ir::Type type);
     ir::SlotId global_slot(const std::string& name, SourceLoc loc);
     ir::Type symbol_type(const Symbol& s) const;
+    ir::ValueId zero_of(Type t); // 0, (0,0,0), the zero matrix or ""
 
     ir::Function& fn_;
     ir::Builder b_;
