@@ -1,5 +1,5 @@
 // layout_group: after the surface's own frame (layout.total) come, each 64-byte aligned, the
-// lights' frames with their caches, the staged globals with their presence masks, and R.
+// lights' frames with their caches, then the staged globals with their presence masks.
 #include "jit/common/group_layout.h"
 
 #include "jit/common/batch_runner.h"
@@ -140,7 +140,6 @@ bool layout_group(ShaderProgram& p, const std::vector<GroupShader>& lights, std:
     p.caller_N = g.caller_global("N", 3);
     p.caller_Ng = g.caller_global("Ng", 3);
     p.caller_P = g.caller_global("P", 3);
-    p.reflection_out = g.take(3 * g.lane());
     const int32_t end = g.take(0);
     if (g.too_large()) {
         error = "@" + p.fn.name + ": the group's frame needs more than 256 MiB per block";

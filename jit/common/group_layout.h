@@ -1,6 +1,6 @@
 // A surface compiled with its group's lights: the lights' programs and where everything the
 // group adds lives in the surface's frame — each light's frame, its per-position cache, the
-// caller's globals staged from the batch, R (light_program in program.h).
+// caller's globals staged from the batch (light_program in program.h).
 #pragma once
 
 #include "jit/common/program.h"

@@ -4,7 +4,6 @@
 
 #include "jit/common/frame_values.h"
 #include "jit/common/run_state.h"
-#include "jit/interp/light_geometry.h"
 
 #include <cstring>
 
@@ -12,19 +11,9 @@ namespace sljit::jit {
 
 namespace {
 
-bool mask_set(const uint8_t* p) { return frame_load_u(p) != 0; }
 void store_uniform_mask(uint8_t* p, int width, bool on) {
     const uint32_t m = on ? ~0u : 0u;
     for (int i = 0; i < width; ++i) std::memcpy(p + i * 4, &m, 4);
-}
-
-bool available(const uint8_t* frame, const CallerGlobal& g) {
-    return g.offset >= 0 && (g.present < 0 || mask_set(frame + g.present));
-}
-
-ref::Vec3<float> lane_v3(const uint8_t* frame, int32_t offset, int width, uint32_t i) {
-    const uint8_t* at = frame + offset + i * 4;
-    return {frame_load_f(at), frame_load_f(at + width * 4), frame_load_f(at + 2 * width * 4)};
 }
 
 class CallerView final : public interp::GroupHooks<float> {
@@ -76,24 +65,6 @@ void light_call(uint8_t* frame, void* state, uint32_t call) {
     light.caller_frame = frame;
     c.fn(frame + st.program->lights[c.light].base, &light, c.site);
     take_light_messages(st, light);
-}
-
-void group_reflection(uint8_t* frame, void* state, uint32_t) {
-    const RunState& st = *static_cast<RunState*>(state);
-    const ShaderProgram& p = *st.program;
-    const int w = p.layout.width;
-    uint8_t* out = frame + p.reflection_out;
-    std::memset(out, 0, size_t(3 * w * 4));
-    if (!available(frame, p.caller_I) || !available(frame, p.caller_N)) return;
-    const CallerGlobal& ng = available(frame, p.caller_Ng) ? p.caller_Ng : p.caller_N;
-    for (uint32_t i = 0; i < st.block_count; ++i) {
-        const ref::Vec3<float> r = interp::reflection_direction(lane_v3(frame, p.caller_I.offset, w, i),
-                                                                lane_v3(frame, p.caller_N.offset, w, i),
-                                                                lane_v3(frame, ng.offset, w, i));
-        frame_store_f(out + i * 4, r.x);
-        frame_store_f(out + (w + i) * 4, r.y);
-        frame_store_f(out + (2 * w + i) * 4, r.z);
-    }
 }
 
 void category_check(uint8_t* frame, void* state, uint32_t check) {

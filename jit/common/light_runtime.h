@@ -1,6 +1,6 @@
 // The C++ side of a group's lights in the surface's generated code: the calls the inlined
-// light code makes (with the light's frame and run state), R for the lights, a category
-// known only at run time, random() counters that start afresh with each light run.
+// light code makes (with the light's frame and run state), a category known only at run
+// time, random() counters that start afresh with each light run.
 #pragma once
 
 #include "jit/interp/group_hooks.h"
@@ -22,9 +22,6 @@ void take_light_messages(RunState& surface, RunState& light);
 // call: index into ShaderProgram::light_calls. Runs that helper on the light's frame with
 // its run state, then hands the light's errors and warnings to the surface's state.
 void light_call(uint8_t* frame, void* state, uint32_t call);
-// R = reflection_direction(I, N, Ng) of the caller's globals on the block's live lanes into
-// ShaderProgram::reflection_out (0 without I or N; N stands in for a missing Ng).
-void group_reflection(uint8_t* frame, void* state, uint32_t unused);
 // check: index into ShaderProgram::category_checks.
 void category_check(uint8_t* frame, void* state, uint32_t check);
 // Through light_call: the light's random() counts of the block's points back to 0, as each

@@ -4,9 +4,6 @@
 // light of the group (lower_lights.cpp).
 #include "jit/common/lowering.h"
 
-#include "jit/common/call_fallback.h"
-#include "jit/common/synthetic_builtins.h"
-
 namespace sljit::jit {
 
 using ir::Opcode;
@@ -66,22 +63,12 @@ void Lowering::lower_lighting(const ir::Inst& inst) {
         for (int c = 0; c < 3; ++c) r.push_back(ops_.load(layout_.reflection + c * lane));
         return r;
     };
-    auto operand = [&](size_t k) {
-        std::vector<Vec> v;
-        for (int c = 0; c < ir::component_count(regs(inst.ops[k]).kind); ++c) v.push_back(comp(inst.ops[k], c));
-        return v;
-    };
     std::vector<Vec> light(3);
     if (inst.op == Opcode::Illuminate) {
         for (int c = 0; c < 3; ++c)
             light[size_t(c)] = ops_.binary(BinaryOp::Sub, ops_.load(layout_.surface_point + c * lane), comp(inst.ops[0], c));
     } else if (inst.ops.size() == 2) {
-        CallSite site;
-        site.callee = "$solar_direction";
-        site.fn = solar_builtin();
-        const int32_t at = emit_synthetic(std::move(site), {{ir::Kind::V3, reflection()}, {ir::Kind::V3, operand(0)}, {ir::Kind::F32, operand(1)}},
-                                          ir::Kind::V3, region);
-        for (int c = 0; c < 3; ++c) light[size_t(c)] = ops_.load(at + c * lane);
+        light = solar_light_direction(reflection(), inst.ops[0], inst.ops[1], region);
     } else {
         std::vector<Vec> r = reflection();
         for (int c = 0; c < 3; ++c) light[size_t(c)] = ops_.unary(UnaryOp::Neg, r[size_t(c)]);
@@ -97,14 +84,9 @@ void Lowering::lower_lighting(const ir::Inst& inst) {
         }
     }
     Mask lit = region;
-    if (inst.op == Opcode::Illuminate && inst.ops.size() == 3) {
-        CallSite site;
-        site.callee = "$in_cone";
-        site.fn = cone_builtin();
-        const int32_t at = emit_synthetic(std::move(site), {{ir::Kind::V3, light}, {ir::Kind::V3, operand(1)}, {ir::Kind::F32, operand(2)}},
-                                          ir::Kind::B, region);
-        lit = ops_.mask_binary(MaskOp::And, ops_.load_mask(at), has_region ? mask(inst.mask) : entry_mask());
-    }
+    if (inst.op == Opcode::Illuminate && inst.ops.size() == 3)
+        lit = ops_.mask_binary(MaskOp::And, in_light_cone(light, inst.ops[1], inst.ops[2], region),
+                               has_region ? mask(inst.mask) : entry_mask());
     // light_dir is read on lit lanes only: when this is the light's one illuminate or solar,
     // run once (in no loop), no other lane's value needs keeping.
     size_t emissions = 0, loops = 0;

@@ -7,55 +7,19 @@
 // lights the same way.
 #include "jit/common/lowering.h"
 
+#include "jit/common/light_geometry_ops.h"
 #include "jit/common/light_ops.h"
 #include "jit/common/light_runtime.h"
 #include "jit/common/synthetic_builtins.h"
 
-#include "runtime/ref/types.h"
-
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace sljit::jit {
 
 using ir::Kind;
 
 namespace {
-
-// ref::dot and ref::normalize (runtime/ref) in vector ops: the same operations in the same
-// order, so the cone test has the interpreter's bits.
-class ConeMath {
-public:
-    explicit ConeMath(VectorOps& o) : o_(o) {}
-    using V3 = std::vector<Vec>;
-
-    Vec dot(const V3& a, const V3& b) {
-        Vec xy = add(mul(a[0], b[0]), mul(a[1], b[1]));
-        return add(xy, mul(a[2], b[2]));
-    }
-    // (0,0,0) below the smallest normal squared length, for NaN and when it overflows even
-    // after scaling by 2^-80.
-    V3 normalize(const V3& v) {
-        const Vec inf = o_.broadcast(std::numeric_limits<float>::infinity());
-        Mask over = o_.compare(CmpOp::Eq, dot(v, v), inf);
-        V3 w(3);
-        for (size_t c = 0; c < 3; ++c) w[c] = o_.select(over, mul(v[c], o_.broadcast(0x1p-80f)), v[c]);
-        Vec d = dot(w, w);
-        Mask ok = o_.mask_binary(MaskOp::And, o_.compare(CmpOp::Ge, d, o_.broadcast(ref::kSmallestNormal)),
-                                 o_.compare(CmpOp::Lt, d, inf));
-        Vec len = o_.unary(UnaryOp::Sqrt, d);
-        V3 r(3);
-        for (size_t c = 0; c < 3; ++c)
-            r[c] = o_.select(ok, o_.binary(BinaryOp::Div, w[c], len), o_.broadcast(0.0f));
-        return r;
-    }
-
-private:
-    Vec add(Vec a, Vec b) { return o_.binary(BinaryOp::Add, a, b); }
-    Vec mul(Vec a, Vec b) { return o_.binary(BinaryOp::Mul, a, b); }
-    VectorOps& o_;
-};
 
 // interp::varying_v3 of executor_lighting.cpp: where illuminance puts L, Cl and Ol.
 const SlotStorage* varying_v3(const ir::Function& fn, const FrameLayout& layout, const char* name) {
@@ -99,14 +63,63 @@ bool Lowering::light_values_read_in_bodies_only(const ir::Function& fn) {
     return true;
 }
 
+// R of the caller's I, N and Ng as they are now (N stands in for a missing Ng), as
+// interp::GroupRunner::light_inputs computes it; 0 without I or N.
 std::vector<Vec> Lowering::reflection_for_lights() {
     bool solar = false;
     for (const LightProgram& lp : program_.lights) solar = solar || lp.uses_solar;
     if (!solar) return {};
-    ops_.call_helper(&group_reflection, 0);
-    std::vector<Vec> r;
-    for (int c = 0; c < 3; ++c) r.push_back(ops_.load(program_.reflection_out + c * layout_.lane_bytes()));
+    const CallerGlobal &gi = program_.caller_I, &gn = program_.caller_N, &gng = program_.caller_Ng;
+    if (gi.offset < 0 || gn.offset < 0) return std::vector<Vec>(3, ops_.broadcast(0.0f));
+    const int32_t lane = layout_.lane_bytes();
+    auto load_v3 = [&](const CallerGlobal& g) {
+        std::vector<Vec> v;
+        for (int c = 0; c < 3; ++c) v.push_back(ops_.load(g.offset + c * lane));
+        return v;
+    };
+    const std::vector<Vec> I = load_v3(gi), N = load_v3(gn);
+    std::vector<Vec> Ng = gng.offset >= 0 ? load_v3(gng) : N;
+    if (gng.offset >= 0 && gng.present >= 0) {
+        Mask has_ng = ops_.load_mask(gng.present);
+        for (size_t c = 0; c < 3; ++c) Ng[c] = ops_.select(has_ng, Ng[c], N[c]);
+    }
+    std::vector<Vec> r = LightGeometryOps(ops_).reflection_direction(I, N, Ng);
+    Mask known = ops_.mask_const(true);
+    for (const CallerGlobal* g : {&gi, &gn})
+        if (g->present >= 0) known = ops_.mask_binary(MaskOp::And, known, ops_.load_mask(g->present));
+    if (gi.present >= 0 || gn.present >= 0)
+        for (Vec& c : r) c = ops_.select(known, c, ops_.broadcast(0.0f));
     return r;
+}
+
+std::vector<Vec> Lowering::solar_light_direction(const std::vector<Vec>& reflection, ir::ValueId axis,
+                                                 ir::ValueId angle, Mask lanes) {
+    std::vector<Vec> a;
+    for (int c = 0; c < 3; ++c) a.push_back(comp(axis, c));
+    if (regs(angle).is_const) return LightGeometryOps(ops_).solar_direction(reflection, a, regs(angle).constant[0]);
+    CallSite site;
+    site.callee = "$solar_direction";
+    site.fn = solar_builtin();
+    const int32_t at = emit_synthetic(std::move(site), {{Kind::V3, reflection}, {Kind::V3, a}, {Kind::F32, {comp(angle, 0)}}},
+                                      Kind::V3, lanes);
+    std::vector<Vec> l;
+    for (int c = 0; c < 3; ++c) l.push_back(ops_.load(at + c * layout_.lane_bytes()));
+    return l;
+}
+
+Mask Lowering::in_light_cone(const std::vector<Vec>& dir, ir::ValueId axis, ir::ValueId angle, Mask lanes) {
+    std::vector<Vec> a;
+    for (int c = 0; c < 3; ++c) a.push_back(comp(axis, c));
+    if (regs(angle).is_const) {
+        LightGeometryOps m(ops_);
+        return m.in_cone(dir, m.normalize(a), ops_.broadcast(std::cos(regs(angle).constant[0])));
+    }
+    CallSite site;
+    site.callee = "$in_cone";
+    site.fn = cone_builtin();
+    const int32_t at = emit_synthetic(std::move(site), {{Kind::V3, dir}, {Kind::V3, a}, {Kind::F32, {comp(angle, 0)}}},
+                                      Kind::B, lanes);
+    return ops_.load_mask(at);
 }
 
 Mask Lowering::check_category(Ptr selector, uint32_t light, const std::string* known) {
@@ -207,19 +220,15 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
     if (has_category && regs(category).is_const) selector = regs(category).const_string;
     const bool runtime_selector = has_category && !selector;
 
-    ConeMath m(ops_);
-    std::vector<Vec> axis;
+    // A constant angle: the axis normalized once for every light.
+    LightGeometryOps m(ops_);
+    std::vector<Vec> unit_axis;
     Vec cos_angle;
-    bool inline_cone = false;
-    if (cone) {
-        const ir::ValueId angle = inst.ops[k + 1];
-        inline_cone = regs(angle).is_const;
-        if (inline_cone) {
-            for (int c = 0; c < 3; ++c) axis.push_back(comp(inst.ops[k], c));
-            axis = m.normalize(axis);
-            // in_cone's std::cos on the float angle, as the interpreter computes it.
-            cos_angle = ops_.broadcast(std::cos(regs(angle).constant[0]));
-        }
+    const bool inline_cone = cone && regs(inst.ops[k + 1]).is_const;
+    if (inline_cone) {
+        for (int c = 0; c < 3; ++c) unit_axis.push_back(comp(inst.ops[k], c));
+        unit_axis = m.normalize(unit_axis);
+        cos_angle = ops_.broadcast(std::cos(regs(inst.ops[k + 1]).constant[0]));
     }
 
     const SlotStorage* to_l = varying_v3(fn_, layout_, "L");
@@ -241,18 +250,8 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
                                   check_category(runtime_selector ? ptr(category) : ops_.const_ptr(selector), l, nullptr));
         std::vector<Vec> L;
         for (int c = 0; c < 3; ++c) L.push_back(ops_.unary(UnaryOp::Neg, ops_.load(lp.base + ll.light_dir + c * lane)));
-        if (cone && inline_cone) {
-            on = ops_.mask_binary(MaskOp::And, on, ops_.compare(CmpOp::Ge, m.dot(m.normalize(L), axis), cos_angle));
-        } else if (cone) {
-            std::vector<Vec> axis_arg, angle_arg{comp(inst.ops[k + 1], 0)};
-            for (int c = 0; c < 3; ++c) axis_arg.push_back(comp(inst.ops[k], c));
-            CallSite site;
-            site.callee = "$in_cone";
-            site.fn = cone_builtin();
-            const int32_t at = emit_synthetic(std::move(site), {{Kind::V3, L}, {Kind::V3, axis_arg}, {Kind::F32, angle_arg}},
-                                              Kind::B, on);
-            on = ops_.mask_binary(MaskOp::And, on, ops_.load_mask(at));
-        }
+        if (inline_cone) on = ops_.mask_binary(MaskOp::And, on, m.in_cone(L, unit_axis, cos_angle));
+        else if (cone) on = ops_.mask_binary(MaskOp::And, on, in_light_cone(L, inst.ops[k], inst.ops[k + 1], on));
         ops_.branch_if_none(on, next);
 
         const SlotStorage* cl = light_v3(lp, "Cl");

@@ -84,6 +84,11 @@ private:
     // Light l's code on `region` at `position` (and R, empty when no light uses it).
     void run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection, Mask region);
     std::vector<Vec> reflection_for_lights();
+    // solar(axis, angle)'s L and illuminate's or illuminance's cone test: inline when the
+    // angle is a constant (light_geometry_ops.h), else the interpreter's formula on `lanes`.
+    std::vector<Vec> solar_light_direction(const std::vector<Vec>& reflection, ir::ValueId axis, ir::ValueId angle,
+                                           Mask lanes);
+    Mask in_light_cone(const std::vector<Vec>& dir, ir::ValueId axis, ir::ValueId angle, Mask lanes);
     // Whether fn reads L, Cl or Ol only inside illuminance bodies.
     static bool light_values_read_in_bodies_only(const ir::Function& fn);
     // Whether light l matches the selector (uniform); `known`: its category when fixed.

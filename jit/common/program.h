@@ -129,7 +129,6 @@ struct ShaderProgram {
     std::vector<StagedGlobal> staged;
     std::vector<CategoryCheck> category_checks;
     CallerGlobal caller_I, caller_N, caller_Ng, caller_P; // R's inputs, ambient()'s position
-    int32_t reflection_out = 0; // where group_reflection leaves R (3 × W floats)
     uint32_t frame_bytes = 0;   // layout.total plus the lights' frames
 };
 

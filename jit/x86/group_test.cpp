@@ -1,6 +1,6 @@
 // Shader groups on the x86 JIT against the float interpreter's run_group, lane by lane and
 // bit for bit: standard surfaces with point, distant, spot and ambient lights, categories,
-// cones, __nondiffuse/__nonspecular, lightsource() and surface() messages, illuminance under
+// cones, solar with and without cones, __nondiffuse/__nonspecular, lightsource() and surface() messages, illuminance under
 // varying control flow and at several positions, light caches, displacement → surface →
 // atmosphere, every tail length.
 #include "jit/interp/test_util.h"
@@ -89,11 +89,14 @@ std::string group_differential(const Group& g, Target t, const Batch& batch) {
     return d;
 }
 
-void expect_same(const Group& g, const std::string& what) {
+// `missing`: variables left out of the batch.
+void expect_same(const Group& g, const std::string& what, const std::vector<std::string>& missing = {}) {
     for (Target t : kTargets) {
         if (!cpu_has(t)) continue;
         for (size_t n : sizes()) {
-            std::string d = group_differential(g, t, patch(n));
+            Batch batch = patch(n);
+            for (const std::string& name : missing) batch.remove(name);
+            std::string d = group_differential(g, t, batch);
             EXPECT_EQ(d, "") << what << " on " << target_name(t) << ", " << n << " points";
             if (!d.empty()) return;
         }
@@ -187,6 +190,41 @@ TEST(X86Group, LightsOfTheTestTree) {
                               tree("shadeops/shaders/pointlight.sl"),
                               tree("tests/shaders/lights/surfacereader.sl", {{"from", num(1, -1, 3)}})}),
                 "messagesurface with surfacereader lights");
+}
+
+// solar() and solar(axis, angle), inline for a constant angle and through the interpreter's
+// formula for a computed one, at R of the caller's N as it is then: the surface turns N to
+// face the eye where s = 0.5, so at P = (0, 0, z) -R runs along the z axis, opposite the
+// axis (0, 0, -1) (any edge of the cone). -R inside and outside narrow and wide cones, axes
+// not of unit length; Ng missing from the batch (N stands in), I missing (R unknown: the
+// unit axis, or L = 0 for solar()).
+TEST(X86Group, SolarLights) {
+    GroupShader surface = text(R"(
+        surface solarsum() {
+            color c = 0;
+            if (s > 0.4 && s < 0.6) N = normal(0, 0, -1);
+            illuminance(P) { c += Cl + 3 * color(L); }
+            illuminance(P, vector(0, 0, -1), 1.2) { c += 0.5 * Cl * color(L); }
+            Ci = c;
+        })");
+    GroupShader cones = text(R"(
+        light cones(vector axis = vector(0, 0, -1)) {
+            solar(axis, 0.3) { Cl = 1; }
+            solar(2 * axis, 2.5) { Cl += 0.25; }
+        })");
+    GroupShader omni = tree("tests/shaders/lights/omnisolar.sl");
+    GroupShader computed = tree("tests/shaders/lights/conesolar.sl", {{"angle", num(0.7f)}});
+    GroupShader distant = tree("shadeops/shaders/distantlight.sl", {{"to", num(0.2f, -0.3f, 1.0f)}});
+    GroupShader point = tree("shadeops/shaders/pointlight.sl", {{"from", num(0.5f, 1.0f, -1.0f)}});
+    for (const ParamValue& axis : {num(0, 0, -1), num(0.3f, -0.2f, 1), num(4, 0, 0)}) {
+        GroupShader along = cones;
+        along.params["axis"] = axis;
+        const Group g = surface_with(surface, {along, point, omni, computed, distant});
+        expect_same(g, "solar lights");
+        expect_same(g, "solar lights without Ng", {"Ng"});
+        expect_same(g, "solar lights without I", {"I"});
+    }
+    expect_same(surface_with(tree("shadeops/shaders/plastic.sl"), {cones, omni}), "plastic with solar cones");
 }
 
 // illuminance under a varying if, twice at the same position (the second run is cached)
