@@ -72,13 +72,20 @@ Symbol* Checker::declare(Scope& scope, VarDecl& decl, SymbolKind kind) {
     else s->detail = kind == SymbolKind::ShaderParam ? Detail::Uniform : Detail::Varying;
     s->polymorphic = kind == SymbolKind::FunctionParam && !decl.has_detail;
     s->varying_depth = varying_depth_;
-    if (decl.type.is_string()) s->detail = Detail::Uniform;
+    if (decl.type.base == BaseType::String) s->detail = Detail::Uniform; // arrays of them too
     s->readonly = (kind == SymbolKind::ShaderParam || kind == SymbolKind::FunctionParam) &&
                   !decl.is_output;
     if (decl.type.is_void()) error(decl.loc, "\"" + decl.name + "\" cannot be void");
     decl.symbol = s;
     scope.add_variable(s);
     return s;
+}
+
+std::string Checker::varying_init_message(const std::string& name, Type type) {
+    if (type.base == BaseType::String)
+        return "strings are uniform: " + type_name(type) + " \"" + name +
+               "\" cannot hold a value that varies from point to point";
+    return "cannot initialize uniform \"" + name + "\" with a varying value";
 }
 
 void Checker::check_decl_init(VarDecl& decl, bool is_shader_param) {
@@ -108,7 +115,7 @@ void Checker::check_decl_init(VarDecl& decl, bool is_shader_param) {
             init.varying |= elem->varying;
         }
         if (init.varying && s && s->detail == Detail::Uniform)
-            error(init.loc, "cannot initialize uniform \"" + decl.name + "\" with a varying value");
+            error(init.loc, varying_init_message(decl.name, decl.type));
         return;
     }
     check_expr(init, *current_scope_, decl.type);
@@ -116,7 +123,7 @@ void Checker::check_decl_init(VarDecl& decl, bool is_shader_param) {
         error(init.loc, "cannot initialize " + type_name(decl.type) + " \"" + decl.name +
                             "\" with " + type_name(init.type));
     else if (init.varying && s && s->detail == Detail::Uniform && !s->polymorphic)
-        error(init.loc, "cannot initialize uniform \"" + decl.name + "\" with a varying value");
+        error(init.loc, varying_init_message(decl.name, decl.type));
 }
 
 // Makes a user function callable from `outer` (before its body is checked: SL forbids
@@ -175,6 +182,11 @@ void Checker::check_body(FunctionDecl& fn, Scope& outer) {
     int saved_loop = loop_depth_, saved_varying = varying_depth_;
     int saved_illum = illuminance_depth_, saved_light = light_block_depth_;
     std::string saved_context = context_;
+    // A nested definition's body runs where it is called, not under the conditions here.
+    std::vector<const Expr*> saved_conditions = std::move(conditions_);
+    std::vector<LoopFrame> saved_loops = std::move(loops_);
+    conditions_.clear();
+    loops_.clear();
 
     if (is_shader) shader_kind_ = fn.shader;
     else if (!fn.parent) shader_kind_ = ShaderKind::None;
@@ -213,6 +225,8 @@ void Checker::check_body(FunctionDecl& fn, Scope& outer) {
     varying_depth_ = saved_varying;
     illuminance_depth_ = saved_illum;
     light_block_depth_ = saved_light;
+    conditions_ = std::move(saved_conditions);
+    loops_ = std::move(saved_loops);
     context_ = saved_context;
     diags_.set_context(context_);
 }
@@ -282,8 +296,7 @@ void Checker::check_statement(Stmt& s, Scope& scope) {
                 check_decl_init(d, false);
                 sym = declare(scope, d, SymbolKind::Local);
                 if (d.init && d.init->varying && sym->detail == Detail::Uniform)
-                    error(d.init->loc,
-                          "cannot initialize uniform \"" + d.name + "\" with a varying value");
+                    error(d.init->loc, varying_init_message(d.name, d.type));
             } else {
                 declare(scope, d, SymbolKind::Local);
             }
@@ -293,8 +306,11 @@ void Checker::check_statement(Stmt& s, Scope& scope) {
     case StmtKind::If: {
         check_condition(s.cond, scope, "if");
         bool varying = s.cond && s.cond->varying;
+        if (varying) note_varying_control();
         varying_depth_ += varying;
+        if (s.cond) conditions_.push_back(s.cond.get());
         for (auto& b : s.body) check_statement(*b, scope);
+        if (s.cond) conditions_.pop_back();
         varying_depth_ -= varying;
         break;
     }
@@ -331,8 +347,13 @@ void Checker::check_statement(Stmt& s, Scope& scope) {
 // filtered fBm) counts those iterations. So only a varying `if` forbids uniform stores.
 void Checker::check_loop_body(Stmt& s, Scope& scope) {
     ++loop_depth_;
+    loops_.emplace_back();
+    if (s.cond && s.cond->varying) note_varying_control();
+    if (s.cond) conditions_.push_back(s.cond.get());
     for (auto& b : s.body) check_statement(*b, scope);
     if (s.step) check_expr(*s.step, scope);
+    if (s.cond) conditions_.pop_back();
+    end_loop_frame(s);
     --loop_depth_;
 }
 
@@ -401,6 +422,7 @@ void Checker::check_lighting(Stmt& s, Scope& scope) {
     }
     // The loop over lights is uniform: a uniform variable may be assigned in the body (the
     // seed's diffuse() does), even though each light reaches only some of the points.
+    note_varying_control(); // lit lanes vary
     if (s.kind == StmtKind::Illuminance) ++illuminance_depth_;
     else ++light_block_depth_;
     // A break or continue in the body cannot reach a loop around the statement: the

@@ -263,7 +263,11 @@ bool Checker::call_result_varying(const Expr& call, const Overload& o) const {
     if (!o.is_builtin() && o.user->has_return_detail)
         return o.user->return_detail == Detail::Varying;
     if (o.flags & (kVaryingResult | kReadsGlobals | kNeedsLights | kTexture)) return true;
-    if (!o.is_builtin() && (o.user->reads_varying_outer || o.user->returns_varying)) return true;
+    // Varying control flow in the body (or a parameter made varying there) makes the
+    // inlined result varying, as the lowering types it.
+    if (!o.is_builtin() && (o.user->reads_varying_outer || o.user->returns_varying ||
+                            o.user->has_varying_control || o.user->writes_params_varying))
+        return true;
     for (const auto& a : call.args)
         if (a->varying) return true;
     return false;

@@ -51,6 +51,23 @@ void Checker::check_expr(Expr& e, Scope& scope, Type expected) {
         e.type = Type(BaseType::Error);
         break;
     }
+    if (e.type.is_string() && e.varying) reject_varying_string(e);
+}
+
+// Strings are uniform (PRMan 3.6, IR.md §3): a string chosen or built per point has no
+// representation. Reported where it arises; the expression then counts as uniform, so the
+// assignment it feeds does not report it again.
+void Checker::reject_varying_string(Expr& e) {
+    if (e.kind == ExprKind::Ternary)
+        error(e.loc, "strings are uniform: this ?: would choose a different string from point to "
+                     "point (its condition varies)");
+    else if (e.kind == ExprKind::Call)
+        error(e.loc, "strings are uniform: " + e.name +
+                         "() would give a different string from point to point here (it depends "
+                         "on a varying value)");
+    else if (e.kind != ExprKind::Index) // a varying index of a string array: reported there
+        return;
+    e.varying = false;
 }
 
 // A shading global of some shader kind, used in a shader of a kind without it (Aqsis's
@@ -243,12 +260,19 @@ void Checker::check_store(Expr& target, Expr& value, SourceLoc loc, bool via_out
         if (s->kind == SymbolKind::Global) error(loc, msg);
         else warning(loc, msg);
     }
+    if (s->polymorphic) note_param_write(*s, value);
     if (s->detail != Detail::Uniform || s->polymorphic) return;
     if (function_ && s->owner && s->owner != function_) function_->outer_uniform_writes.push_back(s);
+    bool string = s->type.base == BaseType::String;
     if (value.varying && !via_output_arg)
-        error(loc, "cannot assign a varying value to uniform \"" + s->name + "\"");
+        error(loc, string ? "strings are uniform: string \"" + s->name +
+                                "\" cannot be given a value that varies from point to point"
+                          : "cannot assign a varying value to uniform \"" + s->name + "\"");
     else if (varying_depth_ > s->varying_depth)
-        error(loc, "cannot assign to uniform \"" + s->name + "\" under varying control flow");
+        error(loc, string ? "strings are uniform: string \"" + s->name +
+                                "\" cannot be assigned under varying control flow (declare it "
+                                "inside the if, or choose it by a uniform condition)"
+                          : "cannot assign to uniform \"" + s->name + "\" under varying control flow");
     else if (target.kind == ExprKind::Index && target.args[1]->varying)
         error(loc, "cannot index uniform array \"" + s->name + "\" with a varying index");
 }

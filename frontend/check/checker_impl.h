@@ -30,6 +30,7 @@ private:
     void declare_globals(Scope& scope, ShaderKind kind);
     Symbol* declare(Scope& scope, VarDecl& decl, SymbolKind kind);
     void check_decl_init(VarDecl& decl, bool is_shader_param);
+    static std::string varying_init_message(const std::string& name, Type type);
     void check_block(Stmt& block, Scope& scope);
     void check_statement(Stmt& s, Scope& scope);
     void check_condition(ExprPtr& cond, Scope& scope, const char* what);
@@ -37,10 +38,16 @@ private:
     void check_loop_body(Stmt& s, Scope& scope);
     void check_return(Stmt& s, Scope& scope);
 
+    // Writes to polymorphic parameters (checker_params.cpp)
+    void note_param_write(Symbol& s, const Expr& value);
+    void note_varying_control(); // a varying condition or a lighting statement here
+    void end_loop_frame(const Stmt& loop);
+
     // Expressions (checker_expr.cpp). `expected` is the type the context wants (Error: none);
     // it picks among built-ins that differ only in their result (color c = noise(P)).
     void check_expr(Expr& e, Scope& scope, Type expected = Type());
     void check_ident(Expr& e, Scope& scope);
+    void reject_varying_string(Expr& e);
     void check_unary(Expr& e, Scope& scope, Type expected);
     void check_binary(Expr& e, Scope& scope, Type expected);
     void check_assign(Expr& e, Scope& scope);
@@ -86,6 +93,12 @@ private:
     int varying_depth_ = 0;     // how many varying `if`s (and ?:) enclose this point
     int illuminance_depth_ = 0; // inside illuminance
     int light_block_depth_ = 0; // inside illuminate or solar
+    std::vector<const Expr*> conditions_; // of the ifs and loops around this point
+    struct LoopFrame {
+        std::vector<Symbol*> written; // polymorphic parameters written in the loop
+        bool varying = false;         // some condition in it varies
+    };
+    std::vector<LoopFrame> loops_;
 };
 
 } // namespace sljit

@@ -30,6 +30,12 @@ struct Symbol {
     // uniform may be written at that depth, where every lane that reaches it agrees.
     int varying_depth = 0;
     bool assigned = false;    // some statement writes it (assignment or output argument)
+    // Polymorphic parameters (checker_params.cpp): whether a write makes the parameter vary
+    // whatever its argument is, and the other polymorphic parameters the written values or
+    // the conditions around the writes read. The lowering copies the parameter into a
+    // uniform local when its argument and all of those are uniform.
+    bool written_varying = false;
+    std::vector<const Symbol*> write_sources;
     bool is_constant = false; // PI
     double constant_value = 0;
     SourceLoc loc;

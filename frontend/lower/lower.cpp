@@ -4,6 +4,7 @@
 #include "frontend/check/globals.h"
 #include "frontend/check/returns.h"
 
+#include <algorithm>
 #include <optional>
 
 namespace sljit {
@@ -69,9 +70,12 @@ ir::SlotId Lowering::global_slot(const std::string& name, SourceLoc loc) {
 
 // Locals never take a global's name: the global may be needed later in the same shader.
 ir::SlotId Lowering::local_slot(const std::string& name, ir::Type type) {
+    bool global_name = false;
     for (const GlobalVar& g : globals_for(ShaderKind::None))
-        if (name == g.name) return b_.local(name + ".1", type);
-    return b_.local(name, type);
+        global_name |= name == g.name;
+    ir::SlotId id = b_.local(global_name ? name + ".1" : name, type);
+    slot_if_depth_[id] = varying_if_depth_;
+    return id;
 }
 
 ir::SlotId Lowering::slot_of(const Symbol& s) {
@@ -137,7 +141,8 @@ void Lowering::lower_decl(const VarDecl& d) {
                           lower_expr_as(*d.init->args[i], d.type.element()));
         return;
     }
-    b_.store(slot, lower_expr_as(*d.init, d.type));
+    ir::ValueId v = lower_expr_as(*d.init, d.type);
+    if (uniform_store_ok(slot, v, d.init->loc)) b_.store(slot, v);
 }
 
 void Lowering::lower_statement(const Stmt& s) {
@@ -149,15 +154,20 @@ void Lowering::lower_statement(const Stmt& s) {
     case StmtKind::Decl:
         for (const VarDecl& d : s.decls) lower_decl(d);
         break;
-    case StmtKind::If:
-        b_.begin_if(varying_control(lower_condition(*s.cond)));
+    case StmtKind::If: {
+        ir::ValueId cond = varying_control(lower_condition(*s.cond));
+        int varying = b_.type_of(cond).varying;
+        b_.begin_if(cond);
+        varying_if_depth_ += varying;
         lower_statement(*s.body[0]);
         if (s.body.size() > 1) {
             b_.begin_else();
             lower_statement(*s.body[1]);
         }
+        varying_if_depth_ -= varying;
         b_.end_if();
         break;
+    }
     case StmtKind::While:
     case StmtKind::For:
         if (s.init) lower_expr(*s.init);
@@ -260,7 +270,18 @@ ir::ValueId Lowering::inline_call(const Expr& call, const FunctionDecl& fn) {
         slots_.erase(sym);
         values_.erase(sym);
     };
-    for (size_t i = 0; i < fn.params.size() && i < call.args.size(); ++i) {
+    // Arguments first, left to right: whether a copied parameter may be uniform depends on
+    // all of them.
+    size_t n = std::min(fn.params.size(), call.args.size());
+    std::vector<ir::ValueId> values(n, ir::kNoValue);
+    for (size_t i = 0; i < n; ++i) {
+        const VarDecl& p = fn.params[i];
+        const Expr& arg = *call.args[i];
+        bool alias = (p.is_output || p.type.is_array()) && arg.kind == ExprKind::Ident && arg.symbol;
+        if (p.symbol && !alias && !p.type.is_array()) values[i] = lower_expr_as(arg, p.type);
+    }
+    std::vector<bool> uniform = uniform_copies(fn, call, values);
+    for (size_t i = 0; i < n; ++i) {
         const VarDecl& p = fn.params[i];
         const Expr& arg = *call.args[i];
         if (!p.symbol) continue;
@@ -271,11 +292,14 @@ ir::ValueId Lowering::inline_call(const Expr& call, const FunctionDecl& fn) {
             continue;
         }
         if (!by_reference && !p.symbol->assigned) {
-            values_[p.symbol] = lower_expr_as(arg, p.type);
+            values_[p.symbol] = values[i];
             continue;
         }
-        ir::SlotId slot = local_slot(p.name, ir_type(p.type.is_array() ? arg.type : p.type, true));
-        if (!p.type.is_array()) b_.store(slot, lower_expr_as(arg, p.type));
+        if (p.type.is_string() && !uniform[i])
+            diags_.error(call.loc, "strings are uniform: " + fn.name + "() assigns its string \"" +
+                                       p.name + "\" under a condition that varies here");
+        ir::SlotId slot = local_slot(p.name, ir_type(p.type.is_array() ? arg.type : p.type, !uniform[i]));
+        if (!p.type.is_array()) b_.store(slot, values[i]);
         if (p.is_output) write_backs.push_back({&arg, slot});
         slots_[p.symbol] = slot;
     }
@@ -304,6 +328,47 @@ ir::ValueId Lowering::inline_call(const Expr& call, const FunctionDecl& fn) {
         if (it->value) values_[it->symbol] = *it->value;
     }
     return result == ir::kNoSlot ? ir::kNoValue : b_.load(result);
+}
+
+// A parameter the body writes is copied into a local. The copy is uniform when its argument
+// is and the checker saw no write that makes it vary (symbols.h): no varying value, no
+// varying condition around it, and every other parameter those writes read is uniform here
+// too (a fixed point, since they may read each other). Then `uniform float k = inc(1)` is
+// uniform as the checker says, before the uniformity pass runs.
+std::vector<bool> Lowering::uniform_copies(const FunctionDecl& fn, const Expr& call,
+                                           const std::vector<ir::ValueId>& values) {
+    size_t n = values.size();
+    std::vector<bool> uniform(n, false);
+    for (size_t i = 0; i < n; ++i) {
+        const VarDecl& p = fn.params[i];
+        if (p.symbol && !p.is_output && values[i] != ir::kNoValue)
+            uniform[i] = !b_.type_of(values[i]).varying && !p.symbol->written_varying;
+    }
+    auto varies = [&](const Symbol* s) {
+        for (size_t j = 0; j < n; ++j) {
+            if (fn.params[j].symbol != s) continue;
+            const Expr& arg = *call.args[j];
+            if (values[j] == ir::kNoValue) // an alias of the caller's variable
+                return !arg.symbol || fn_.slots[slot_of(*arg.symbol)].type.varying;
+            return s->assigned ? !uniform[j] : b_.type_of(values[j]).varying;
+        }
+        if (auto it = values_.find(s); it != values_.end()) return b_.type_of(it->second).varying;
+        if (auto it = slots_.find(s); it != slots_.end()) return fn_.slots[it->second].type.varying;
+        return true;
+    };
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (size_t i = 0; i < n; ++i) {
+            if (!uniform[i]) continue;
+            for (const Symbol* src : fn.params[i].symbol->write_sources) {
+                if (!varies(src)) continue;
+                uniform[i] = false;
+                changed = true;
+                break;
+            }
+        }
+    }
+    return uniform;
 }
 
 ir::Function lower_shader(const FunctionDecl& shader, Diagnostics& diags) {

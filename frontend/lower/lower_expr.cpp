@@ -139,11 +139,33 @@ ValueId Lowering::lower_binary(const Expr& e) {
 
 void Lowering::store_to(const Expr& target, ValueId value) {
     if (target.kind == ExprKind::Ident && target.symbol) {
-        b_.store(slot_of(*target.symbol), value);
+        ir::SlotId slot = slot_of(*target.symbol);
+        if (uniform_store_ok(slot, value, target.loc)) b_.store(slot, value);
     } else if (target.kind == ExprKind::Index && target.args[0]->symbol) {
         ValueId index = lower_expr_as(*target.args[1], Type(BaseType::Float));
-        b_.store_elem(slot_of(*target.args[0]->symbol), index, value);
+        ir::SlotId slot = slot_of(*target.args[0]->symbol);
+        if (uniform_store_ok(slot, value, target.loc)) b_.store_elem(slot, index, value);
     }
+}
+
+// The checker's rules keep uniform stores valid; where the lowering's types are more
+// cautious than the checker (a call's result through paths it cannot see), this reports the
+// store in the user's terms instead of producing IR the verifier rejects.
+bool Lowering::uniform_store_ok(ir::SlotId slot, ValueId value, SourceLoc loc) {
+    const ir::Slot& s = fn_.slots[slot];
+    if (s.type.varying || s.type.kind == ir::Kind::Str) return true;
+    std::string name = s.name.substr(0, s.name.find('.'));
+    auto depth = slot_if_depth_.find(slot);
+    bool under_varying_if = varying_if_depth_ > (depth == slot_if_depth_.end() ? 0 : depth->second);
+    if (b_.type_of(value).varying)
+        diags_.error(loc, "\"" + name + "\" is uniform, but the value stored here varies from "
+                          "point to point (declare \"" + name + "\" varying)");
+    else if (under_varying_if)
+        diags_.error(loc, "\"" + name + "\" is uniform, but this store is under a condition that "
+                          "varies from point to point (declare \"" + name + "\" varying)");
+    else
+        return true;
+    return false;
 }
 
 ValueId Lowering::lower_assign(const Expr& e) {

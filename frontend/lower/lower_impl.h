@@ -25,6 +25,8 @@ private:
     // Notes a varying if or loop condition in the function being inlined; returns cond.
     ir::ValueId varying_control(ir::ValueId cond);
     ir::ValueId inline_call(const Expr& call, const FunctionDecl& fn);
+    std::vector<bool> uniform_copies(const FunctionDecl& fn, const Expr& call,
+                                     const std::vector<ir::ValueId>& values);
 
     // Expressions (lower_expr.cpp)
     ir::ValueId lower_expr(const Expr& e);
@@ -36,6 +38,7 @@ private:
     ir::ValueId lower_tuple(const Expr& e);
     ir::ValueId lower_index_load(const Expr& e);
     void store_to(const Expr& target, ir::ValueId value);
+    bool uniform_store_ok(ir::SlotId slot, ir::ValueId value, SourceLoc loc);
     ir::ValueId space_transform(const char* fn, Type t, const std::string& from, ir::ValueId v);
 
     // Calls (lower_call.cpp)
@@ -68,6 +71,10 @@ private:
         bool uniform_returns = true;
     };
     std::vector<InlineFrame> inline_stack_;
+    // Varying ifs around the insertion point, and that count where each local was made: a
+    // uniform local may be stored only where it was declared or deeper in none.
+    int varying_if_depth_ = 0;
+    std::unordered_map<ir::SlotId, int> slot_if_depth_;
     // The lighting statement (illuminance, illuminate, solar) being lowered, if any, and how
     // many inlined calls were open when it began: one inside it is an error at that call.
     const Stmt* lighting_ = nullptr;

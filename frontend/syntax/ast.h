@@ -126,6 +126,10 @@ struct FunctionDecl {
     std::vector<Symbol*> externs; // outer variables the body uses (declared extern or not)
     bool reads_varying_outer = false; // reads a varying variable it does not declare
     bool returns_varying = false;     // some return statement returns a varying value
+    // An if or loop condition that varies, or a lighting statement: the inlined body then
+    // runs under varying control, and the lowering makes its result varying.
+    bool has_varying_control = false;
+    bool writes_params_varying = false; // some parameter is written_varying (symbols.h)
     // Uniform variables of enclosing functions it writes (itself or through its calls):
     // a call under a varying `if` must not make them differ per lane.
     std::vector<Symbol*> outer_uniform_writes;

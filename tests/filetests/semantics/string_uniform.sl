@@ -5,4 +5,4 @@ surface string_uniform() {
     Ci = 1;
 }
 
-//! expect: "string_uniform.sl", line 4: shader "string_uniform" - error: cannot initialize uniform "msg" with a varying value
+//! expect: "string_uniform.sl", line 4: shader "string_uniform" - error: strings are uniform: format() would give a different string from point to point here (it depends on a varying value)

@@ -7,4 +7,4 @@ surface string_varying_if() {
     Ci = texture(name, s, t);
 }
 
-//! expect: "string_varying_if.sl", line 6: shader "string_varying_if" - error: cannot assign to uniform "name" under varying control flow
+//! expect: "string_varying_if.sl", line 6: shader "string_varying_if" - error: strings are uniform: string "name" cannot be assigned under varying control flow (declare it inside the if, or choose it by a uniform condition)
