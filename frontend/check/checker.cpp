@@ -119,6 +119,11 @@ void Checker::check_decl_init(VarDecl& decl, bool is_shader_param) {
         return;
     }
     check_expr(init, *current_scope_, decl.type);
+    // A local's symbol is made after its initializer is checked: its declared detail decides.
+    bool uniform_target = s ? s->detail == Detail::Uniform && !s->polymorphic
+                            : (decl.has_detail && decl.detail == Detail::Uniform) ||
+                                  (is_shader_param && !decl.has_detail);
+    if (uniform_target) take_uniform_random(init);
     if (!convertible(decl.type, init))
         error(init.loc, "cannot initialize " + type_name(decl.type) + " \"" + decl.name +
                             "\" with " + type_name(init.type));

@@ -282,6 +282,9 @@ void Checker::check_assign(Expr& e, Scope& scope) {
     Expr& value = *e.args[1];
     check_expr(target, scope);
     check_expr(value, scope, target.type);
+    if (Symbol* s = target_symbol(target);
+        s && s->detail == Detail::Uniform && !s->polymorphic && target.kind == ExprKind::Ident)
+        take_uniform_random(value);
     e.type = target.type;
     e.varying = target.varying || value.varying;
     if (target.type.is_error() || value.type.is_error()) {

@@ -38,6 +38,10 @@ private:
     void check_loop_body(Stmt& s, Scope& scope);
     void check_return(Stmt& s, Scope& scope);
 
+    // random() into a uniform variable is the uniform form (checker_random.cpp): marks it
+    // so and returns true when `value` varies only through random() calls.
+    bool take_uniform_random(Expr& value);
+
     // Writes to polymorphic parameters (checker_params.cpp)
     void note_param_write(Symbol& s, const Expr& value);
     void note_varying_control(); // a varying condition or a lighting statement here

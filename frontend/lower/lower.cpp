@@ -102,6 +102,7 @@ void Lowering::lower_shader() {
         slots_[p.symbol] = slot;
         if (!p.init) continue;
         b_.begin_param_init(slot);
+        in_param_init_ = true;
         if (p.init->kind == ExprKind::ArrayInit) {
             for (size_t i = 0; i < p.init->args.size(); ++i)
                 b_.store_elem(slot, b_.constant_f(static_cast<float>(i)),
@@ -109,9 +110,12 @@ void Lowering::lower_shader() {
         } else {
             b_.store(slot, lower_expr_as(*p.init, p.type));
         }
+        in_param_init_ = false;
         b_.end_param_init();
     }
-    if (shader_.body) lower_block(*shader_.body);
+    if (!shader_.body) return;
+    begin_uniform_random(*shader_.body);
+    lower_block(*shader_.body);
 }
 
 void Lowering::lower_block(const Stmt& block) {

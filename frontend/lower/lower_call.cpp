@@ -13,6 +13,7 @@ ValueId Lowering::lower_call(const Expr& e) {
     const Overload* o = e.callee;
     if (!o) return b_.constant_f(0);
     if (o->user) return inline_call(e, *o->user);
+    if (e.uniform_random) return lower_uniform_random(e);
     ValueId v;
     if (lower_inline_builtin(e, *o, v)) return v;
     return lower_builtin(e, *o);

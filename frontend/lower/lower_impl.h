@@ -45,6 +45,10 @@ private:
     ir::ValueId lower_call(const Expr& e);
     ir::ValueId lower_builtin(const Expr& e, const Overload& o);
     void declare_implicit_globals(const Overload& o);
+
+    // Uniform random() (lower_random.cpp)
+    void begin_uniform_random(const Stmt& body);
+    ir::ValueId lower_uniform_random(const Expr& e);
     bool lower_inline_builtin(const Expr& e, const Overload& o, ir::ValueId& out);
 
     // Storage
@@ -74,6 +78,9 @@ private:
     // Varying ifs around the insertion point, and that count where each local was made: a
     // uniform local may be stored only where it was declared or deeper in none.
     int varying_if_depth_ = 0;
+    bool in_param_init_ = false;
+    ir::SlotId random_count_ = ir::kNoSlot; // uniform random() calls run so far
+    int uniform_random_sites_ = 0;
     std::unordered_map<ir::SlotId, int> slot_if_depth_;
     // The lighting statement (illuminance, illuminate, solar) being lowered, if any, and how
     // many inlined calls were open when it began: one inside it is an error at that call.

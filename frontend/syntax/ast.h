@@ -48,6 +48,7 @@ struct Expr {
     Symbol* symbol = nullptr;            // Ident: the variable it names
     const Overload* callee = nullptr;    // Call: the chosen built-in or user function
     bool is_channel = false;             // Index: a texture channel selection
+    bool uniform_random = false;         // Call: random() whose value a uniform variable takes
 
     Expr(ExprKind k, SourceLoc l) : kind(k), loc(l) {}
 };
