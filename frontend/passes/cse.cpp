@@ -4,8 +4,8 @@
 #include "frontend/passes/passes.h"
 #include "frontend/passes/util.h"
 
+#include <algorithm>
 #include <cstring>
-#include <map>
 
 namespace sljit::passes {
 
@@ -15,7 +15,8 @@ namespace {
 
 class Cse {
 public:
-    explicit Cse(Function& fn) : fn_(fn), repl_(fn.next_value, kNoValue) {
+    explicit Cse(Function& fn)
+        : fn_(fn), repl_(fn.next_value, kNoValue), loads_(fn.slots.size()) {
         // Each instruction enters the table at most once: twice that many places keep
         // probes short and the table never grows.
         size_t n = 0;
@@ -57,23 +58,33 @@ private:
                 std::memcmp(a.fimm.data(), b.fimm.data(), a.fimm.size() * sizeof(float)) == 0) &&
                a.name == b.name;
     }
-    static uint64_t load_key(SlotId s, ValueId index) {
-        return (static_cast<uint64_t>(s) << 32) | static_cast<uint32_t>(index + 1);
+    // The value a load of slot s at `index` (kNoValue: a whole-slot load) may reuse.
+    ValueId available(SlotId s, ValueId index) const {
+        for (const Available& a : loads_[s])
+            if (a.index == index) return a.value;
+        return kNoValue;
     }
 
-    void add_load(uint64_t k, ValueId v) {
-        loads_[k] = v;
-        load_log_.push_back({k, v});
+    void add_load(SlotId s, ValueId index, ValueId v) {
+        Loads& l = loads_[s];
+        auto it = std::find_if(l.begin(), l.end(),
+                               [&](const Available& a) { return a.index == index; });
+        if (it != l.end()) {
+            it->value = v;
+        } else {
+            l.push_back({index, v});
+            ++live_loads_;
+        }
+        load_log_.push_back({s, {index, v}});
     }
 
-    // The keys of one slot are contiguous in the ordered map: [s << 32, (s + 1) << 32).
     void invalidate(SlotId s) {
-        uint64_t first = static_cast<uint64_t>(s) << 32;
-        loads_.erase(loads_.lower_bound(first), loads_.lower_bound(first + (1ull << 32)));
+        live_loads_ -= loads_[s].size();
+        loads_[s].clear();
     }
 
     void invalidate_written(const Inst& i) {
-        if (loads_.empty()) return;
+        if (live_loads_ == 0) return;
         if (i.regions.empty()) { // a call: it writes its out arguments only
             for (const SlotArg& a : i.slot_args)
                 if (a.out) invalidate(a.slot);
@@ -106,17 +117,16 @@ private:
             case Opcode::Store:
             case Opcode::StoreElem:
                 invalidate(i.slot);
-                if (i.op == Opcode::Store && i.mask == kNoValue)
-                    add_load(load_key(i.slot, kNoValue), i.ops[0]);
+                if (i.op == Opcode::Store && i.mask == kNoValue) add_load(i.slot, kNoValue, i.ops[0]);
                 continue;
             case Opcode::Load:
             case Opcode::LoadElem: {
-                uint64_t k = load_key(i.slot, i.op == Opcode::Load ? kNoValue : i.ops[0]);
-                auto it = loads_.find(k);
-                if (it != loads_.end()) {
-                    merge(i, it->second);
+                ValueId index = i.op == Opcode::Load ? kNoValue : i.ops[0];
+                ValueId earlier = available(i.slot, index);
+                if (earlier != kNoValue) {
+                    merge(i, earlier);
                 } else {
-                    add_load(k, i.result);
+                    add_load(i.slot, index, i.result);
                 }
                 continue;
             }
@@ -144,8 +154,16 @@ private:
         for (size_t n = placed_.size(); n > expr_mark; --n) visible_[placed_[n - 1]] = Visible{};
         placed_.resize(expr_mark);
         for (size_t n = load_log_.size(); n > load_mark; --n) {
-            auto it = loads_.find(load_log_[n - 1].first);
-            if (it != loads_.end() && it->second == load_log_[n - 1].second) loads_.erase(it);
+            const auto& [slot, entry] = load_log_[n - 1];
+            Loads& l = loads_[slot];
+            for (size_t k = 0; k < l.size(); ++k) {
+                if (l[k].index != entry.index) continue;
+                if (l[k].value == entry.value) {
+                    l.erase(l.begin() + k);
+                    --live_loads_;
+                }
+                break;
+            }
         }
         load_log_.resize(load_mark);
     }
@@ -161,8 +179,16 @@ private:
     };
     std::vector<Visible> visible_;
     std::vector<size_t> placed_; // the places taken, in order
-    std::map<uint64_t, ValueId> loads_; // (slot, index + 1) -> value
-    std::vector<std::pair<uint64_t, ValueId>> load_log_;
+    // Per slot, the loads (and unmasked stores) visible here: what a load of the same
+    // index may reuse. Few per slot, so a short list beats a map.
+    struct Available {
+        ValueId index; // kNoValue: the whole slot
+        ValueId value;
+    };
+    using Loads = SmallVector<Available, 2>;
+    std::vector<Loads> loads_;
+    std::vector<std::pair<SlotId, Available>> load_log_; // every add_load, to undo them
+    size_t live_loads_ = 0; // entries in loads_: with none, no write can matter
     std::vector<bool> written_; // invalidate_written's scratch, kept to avoid reallocating
     bool changed_ = false;
 };

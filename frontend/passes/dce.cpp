@@ -52,28 +52,34 @@ public:
 private:
     // One sweep, backwards so that a value's users go before it does. Dead instructions
     // are marked, then the region is compacted once (erasing one by one is quadratic).
+    // The marks of nested regions stack above this region's in gone_ (no allocation per
+    // region).
     bool region(Region& r) {
-        std::vector<char> gone(r.insts.size(), 0);
-        bool changed = false;
-        for (size_t n = r.insts.size(); n > 0; --n) {
-            Inst& i = r.insts[n - 1];
+        size_t base = gone_.size(), n = r.insts.size();
+        gone_.resize(base + n, 0);
+        bool changed = false, removed = false;
+        for (size_t k = n; k > 0; --k) {
+            Inst& i = r.insts[k - 1];
             for (Region& sub : i.regions) changed = region(sub) || changed;
             if (dead(i)) {
                 unuse(i);
-                gone[n - 1] = 1;
-                changed = true;
+                gone_[base + k - 1] = 1;
+                removed = true;
             } else if (i.result < swept_.size()) {
                 swept_[i.result] = 1;
             }
         }
-        size_t kept = 0;
-        for (size_t k = 0; k < r.insts.size(); ++k) {
-            if (gone[k]) continue;
-            if (kept != k) r.insts[kept] = std::move(r.insts[k]);
-            ++kept;
+        if (removed) {
+            size_t kept = 0;
+            for (size_t k = 0; k < n; ++k) {
+                if (gone_[base + k]) continue;
+                if (kept != k) r.insts[kept] = std::move(r.insts[k]);
+                ++kept;
+            }
+            r.insts.resize(kept);
         }
-        r.insts.resize(kept);
-        return changed;
+        gone_.resize(base);
+        return changed || removed;
     }
 
     void unuse(const Inst& i) {
@@ -135,6 +141,7 @@ private:
     Function& fn_;
     std::vector<uint32_t> uses_;
     std::vector<bool> read_;
+    std::vector<char> gone_;  // region()'s marks: dead instructions, innermost region last
     std::vector<char> swept_; // values whose definition this sweep has passed (and kept)
     bool late_unused_ = false;
     bool changed_ = false;

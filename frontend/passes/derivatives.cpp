@@ -129,39 +129,41 @@ void Context::rewrite_root(Region& root, bool is_body) {
     }
 }
 
+// Most instructions need nothing emitted after them: a region stays in place up to the
+// first one that does (or that is replaced), and only the rest is rebuilt.
 void Context::rewrite_region(Region& r) {
-    std::vector<Inst> old = std::move(r.insts);
-    r.insts.clear();
-    r.insts.reserve(old.size());
-    std::vector<Inst>* saved = out_;
-    out_ = &r.insts;
-    for (Inst& i : old) rewrite_inst(std::move(i));
-    out_ = saved;
+    std::vector<Inst> rebuilt;
+    bool rebuilding = false;
+    for (size_t k = 0; k < r.insts.size(); ++k) {
+        bool keep = rewrite_inst(r.insts[k]);
+        if (!rebuilding && keep && scratch_.insts.empty()) continue;
+        if (!rebuilding) {
+            rebuilding = true;
+            rebuilt.reserve(r.insts.size() + scratch_.insts.size());
+            for (size_t j = 0; j < k; ++j) rebuilt.push_back(std::move(r.insts[j]));
+        }
+        if (keep) rebuilt.push_back(std::move(r.insts[k]));
+        flush_into(rebuilt);
+    }
+    if (rebuilding) r.insts = std::move(rebuilt);
 }
 
-void Context::rewrite_inst(Inst&& inst) {
+bool Context::rewrite_inst(Inst& inst) {
     if (!inst.regions.empty()) {
-        out_->push_back(std::move(inst));
-        std::vector<Inst>* here = out_;
-        size_t at = here->size() - 1;
-        for (size_t k = 0; k < (*here)[at].regions.size(); ++k)
-            rewrite_region((*here)[at].regions[k]);
-        return;
+        for (Region& sub : inst.regions) rewrite_region(sub);
+        return true;
     }
     DerivCall what = classify_call(inst);
     if (what != DerivCall::None) {
         expand(inst, what); // emits the replacement and the partials of its result
-        flush();
-        return;
+        return false;
     }
-    // The partials go into scratch_ (never into out_), so they can be emitted before the
-    // instruction is moved into place and flushed after it.
+    // The partials go into scratch_, to follow the instruction.
     if (inst.has_result() && inst.result < needs_.value.size() && needs_.value[inst.result])
         emit_partials(inst);
     if (inst.op == Opcode::Store || inst.op == Opcode::StoreElem || !inst.slot_args.empty())
         emit_companion_stores(inst);
-    out_->push_back(std::move(inst));
-    flush();
+    return true;
 }
 
 void Context::emit_partials(const Inst& i) {
@@ -231,8 +233,8 @@ void Context::replace(ValueId old_value, ValueId with) {
     if (old_value < replacement_.size()) replacement_[old_value] = with;
 }
 
-void Context::flush() {
-    for (Inst& i : scratch_.insts) out_->push_back(std::move(i));
+void Context::flush_into(std::vector<Inst>& out) {
+    for (Inst& i : scratch_.insts) out.push_back(std::move(i));
     scratch_.insts.clear();
 }
 

@@ -113,7 +113,9 @@ private:
 
     void rewrite_root(ir::Region& root, bool is_body);
     void rewrite_region(ir::Region& r);
-    void rewrite_inst(ir::Inst&& inst); // moves it (or its replacement) into out_
+    // Emits what follows the instruction into scratch_; false when the instruction is
+    // replaced by that code (a kDerivs call).
+    bool rewrite_inst(ir::Inst& inst);
     void emit_partials(const ir::Inst& i);
     void emit_load_partials(const ir::Inst& load);
     void emit_companion_stores(const ir::Inst& store);
@@ -122,7 +124,7 @@ private:
     ir::ValueId st_partial(bool is_s, Dir d);
     void set_partials(ir::ValueId v, ir::ValueId du, ir::ValueId dv);
     void replace(ir::ValueId old_value, ir::ValueId with);
-    void flush();
+    void flush_into(std::vector<ir::Inst>& out); // moves scratch_'s code to the end of out
     // Runs `emit` with its instructions going to the prologue of the current root region.
     template <class F> ir::ValueId in_prologue(F&& emit);
 
@@ -143,7 +145,6 @@ private:
     std::vector<Companions> companions_;    // by slot id
     std::vector<bool> stored_in_body_;      // interface slots the body writes
     std::unordered_map<ir::ValueId, std::string> const_strings_; // space names, by value
-    std::vector<ir::Inst>* out_ = nullptr;  // the region being rebuilt
     std::vector<ir::Inst> prologue_;        // code for the start of the current root
     bool in_body_ = false;                  // rebuilding the body (not an initializer)
     // Per root: cached prologue values (zeros by kind, spacings, sources by slot).
