@@ -2,6 +2,9 @@
 // Expressions are in parser_expr.cpp.
 #include "frontend/syntax/parser_impl.h"
 
+#include <algorithm>
+#include <cctype>
+
 namespace sljit {
 
 const char* shader_kind_name(ShaderKind kind) {
@@ -160,7 +163,13 @@ void Parser::parse_declarators(const TypeSpec& spec, bool is_param, std::vector<
         d.is_output = spec.is_output;
         d.is_extern = spec.is_extern;
         if (!at(TokenKind::Identifier)) {
-            error_here("expected a name before " + describe(peek()));
+            // `color light = …`: old shaders meet the shader-kind words this way.
+            std::string word = token_kind_name(peek().kind);
+            bool keyword = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+                return std::isalpha(static_cast<unsigned char>(c));
+            });
+            error_here(keyword ? "\"" + word + "\" is a keyword and cannot name a variable"
+                               : "expected a name before " + describe(peek()));
             return;
         }
         d.name = peek().text;
