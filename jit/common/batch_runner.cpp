@@ -271,25 +271,6 @@ struct FreeFrame {
 
 } // namespace
 
-bool initializers_run_once(const ir::Function& fn) {
-    bool once = true;
-    for (const ir::Slot& s : fn.slots) {
-        if (s.kind != ir::SlotKind::Param) continue;
-        if (s.type.varying) once = false;
-        ir::walk(s.init, [&](const ir::Inst& i) {
-            if (i.op == ir::Opcode::CallSe || (ir::is_call(i.op) && (i.imm & ir::kCallVarying))) once = false;
-        });
-    }
-    auto is_param = [&](ir::SlotId id) { return id < fn.slots.size() && fn.slots[id].kind == ir::SlotKind::Param; };
-    ir::walk(fn.body, [&](const ir::Inst& i) {
-        if ((i.op == ir::Opcode::Store || i.op == ir::Opcode::StoreElem) && is_param(i.slot)) once = false;
-        for (const ir::SlotArg& a : i.slot_args)
-            if (a.out && is_param(a.slot)) once = false;
-    });
-    return once;
-}
-
-
 BlockIo plan_block_io(const ShaderProgram& p) {
     BlockIo io;
     const std::vector<bool> written = written_slots(p.fn), first = stored_first(p.fn), seen = visible_slots(p, first);

@@ -16,9 +16,6 @@ namespace sljit::jit {
 // A generated function: void f(uint8_t* frame, RunState* state).
 using BlockFn = void (*)(uint8_t* frame, void* state);
 
-// Whether the parameter initializers can run once per batch (ShaderProgram::init_once).
-bool initializers_run_once(const ir::Function& fn);
-
 // What every block of `program` copies and clears (ShaderProgram::io); after lowering, which
 // decides the call sites.
 BlockIo plan_block_io(const ShaderProgram& program);

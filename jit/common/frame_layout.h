@@ -1,5 +1,6 @@
 // Where everything of one W-lane block lives in the block frame: the slots (W floats per
-// component per element), the entry mask, the surface point for illuminate, call scratch.
+// component per element), the values computed once per batch, the entry mask, the surface
+// point for illuminate, call scratch.
 #pragma once
 
 #include "frontend/ir/ir.h"
@@ -22,10 +23,21 @@ struct SlotStorage {
     uint32_t bytes = 0;
 };
 
+// A body value that the once-per-batch function (the parameter initializers' one) may
+// compute: uniform, from constants, parameters, uniform globals the shader never writes and
+// other such values, without side effects. How each part of the code gets it:
+struct OnceValue {
+    bool batch = false; // the once-per-batch function computes it (for `copy` or another such value)
+    bool block = true;  // the block code needs it: loads its copy, or computes it (-1: a load of
+                        // a parameter or global, or a move of registers, as cheap as a copy)
+    int32_t copy = -1;  // where the once-per-batch function leaves it (W lanes per component)
+};
+
 struct FrameLayout {
     int width = 0;
     std::vector<SlotStorage> slots; // by slot id
-    uint32_t params_end = 0;  // params come first: [0, params_end)
+    std::vector<OnceValue> once;    // by value id; empty when nothing runs once per batch
+    uint32_t params_end = 0;  // params and the copies of `once` values come first: [0, params_end), kept block after block
     int32_t entry_mask = 0;   // mask.entry: the block's live lanes
     int32_t surface_point = 0; // Ps (or P) for illuminate, 3 × W floats
     int32_t reflection = 0;    // the surface's R for solar, 3 × W floats
@@ -39,7 +51,13 @@ struct FrameLayout {
     int32_t lane_bytes() const { return width * 4; }
 };
 
-// Lays out the slots of `fn` for W lanes, with scratch for its largest call (at least
+// Whether the parameter initializers can run once per batch: every parameter is uniform,
+// no initializer has a side effect or a per-lane call, and the body stores no parameter.
+// The values computed once per batch need it too.
+bool initializers_run_once(const ir::Function& fn);
+
+// Lays out the slots of `fn` for W lanes, the copies of the values it computes once per
+// batch (when its initializers run once), with scratch for its largest call (at least
 // kMinScratchVectors vectors, for the lowering's own helper calls). Returns false with a
 // message when the frame would be too large.
 constexpr uint32_t kMinScratchVectors = 32;

@@ -32,11 +32,13 @@ void Lowering::lower_init() {
         lower_region(fn_.slots[s].init);
         ops_.call_helper(&apply_param_override, uint32_t(s));
     }
+    lower_once_values();
     ops_.end_function();
 }
 
 void Lowering::lower_body() {
     ops_.begin_function();
+    block_code_ = true;
     loop_limit_ = ops_.new_label();
     uses_loop_limit_ = false;
     lower_region(fn_.body);
@@ -53,7 +55,25 @@ void Lowering::lower_region(const ir::Region& r) {
     for (const ir::Inst& inst : r.insts) lower_inst(inst);
 }
 
+// Straight-line code: these values are pure, and their operands are constants, loads of
+// slots that keep their value through the batch, or such values (frame_layout.cpp).
+void Lowering::lower_once_values() {
+    ir::walk(fn_.body, [&](const ir::Inst& i) {
+        if (!i.has_result() || i.result >= layout_.once.size() || !layout_.once[i.result].batch) return;
+        lower_inst(i);
+        if (layout_.once[i.result].copy >= 0) spill_value(i.result, i.type, layout_.once[i.result].copy);
+    });
+}
+
+bool Lowering::lower_once_in_block(const ir::Inst& inst) {
+    if (!block_code_ || !inst.has_result() || inst.result >= layout_.once.size()) return false;
+    const OnceValue& once = layout_.once[inst.result];
+    if (once.copy >= 0) reload_result(inst, once.copy);
+    return !once.block || once.copy >= 0;
+}
+
 void Lowering::lower_inst(const ir::Inst& inst) {
+    if (lower_once_in_block(inst)) return;
     switch (inst.op) {
     case Opcode::Const: {
         ValueRegs& v = def(inst);

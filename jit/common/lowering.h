@@ -22,7 +22,8 @@ public:
     Lowering(ShaderProgram& program, VectorOps& ops, rt::Target kernels, bool approximate_math = false);
 
     // Each emits one function `void f(uint8_t* frame, RunState* state)`: every parameter
-    // initializer in slot order, each followed by its override; then the body.
+    // initializer in slot order, each followed by its override, then the body's values that
+    // run once per batch (FrameLayout::once); then the body, which loads those.
     void lower_init();
     void lower_body();
 
@@ -51,6 +52,11 @@ private:
     // lowering.cpp: values and pure operators
     void lower_region(const ir::Region& r);
     void lower_inst(const ir::Inst& inst);
+    // The once-per-batch part of the body, each copy stored where the block code loads it.
+    void lower_once_values();
+    // In the block code: true when `inst` is a value computed once per batch, now loaded
+    // from its copy (or not needed here).
+    bool lower_once_in_block(const ir::Inst& inst);
     void lower_pure(const ir::Inst& inst);
     void lower_equal(const ir::Inst& inst);
     ValueRegs& def(const ir::Inst& inst);
@@ -124,6 +130,7 @@ private:
     rt::Target kernel_target_;
     bool approximate_math_;
     std::vector<ValueRegs> values_;
+    bool block_code_ = false;    // lowering the body, which the once-per-batch values leave
     std::vector<LoopLabels> loops_;
     std::vector<Label> fnblock_ends_;
     Mask light_mask_;            // mask.light of the lighting body being lowered

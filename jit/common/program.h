@@ -118,6 +118,8 @@ struct ShaderProgram {
     std::deque<std::string> strings; // string constants (stable addresses)
     // Parameter initializers can run once per batch: every parameter is uniform, no
     // initializer has a side effect or a per-lane call, and the body stores no parameter.
+    // Then the function that runs them also computes the body's uniform values that only
+    // depend on them, on constants and on uniform globals (FrameLayout::once).
     bool init_once = false;
     BlockIo io; // batch_runner.h plan_block_io, after lowering
 
