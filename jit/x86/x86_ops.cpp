@@ -2,6 +2,7 @@
 // The frame pointer and the run state are the two arguments of every generated function.
 #include "jit/x86/x86_ops.h"
 
+#include <bit>
 #include <cmath>
 
 namespace sljit::x86 {
@@ -21,6 +22,7 @@ void X86Ops::begin_function() {
     f->setArg(0, frame_);
     f->setArg(1, state_);
     exit_ = new_label();
+    vn_.forget_all(); // the registers of the function before are not this one's
 }
 
 int X86Ops::stack_bytes() const {
@@ -42,23 +44,48 @@ X86Ops::Vec X86Ops::new_vec() {
 
 jit::Vec X86Ops::add(Vec v) {
     vecs_.push_back(v);
+    vn_.defined(ValueKind::Vec, uint32_t(vecs_.size() - 1));
     return jit::Vec{uint32_t(vecs_.size() - 1)};
 }
 
 jit::Mask X86Ops::add_vmask(Vec v) {
     vmasks_.push_back(v);
+    vn_.defined(ValueKind::Mask, uint32_t(vmasks_.size() - 1));
     return jit::Mask{uint32_t(vmasks_.size() - 1)};
 }
 
 jit::Mask X86Ops::add_kmask(KReg k) {
     kmasks_.push_back(k);
+    vn_.defined(ValueKind::Mask, uint32_t(kmasks_.size() - 1));
     return jit::Mask{uint32_t(kmasks_.size() - 1)};
+}
+
+jit::Ptr X86Ops::add_ptr(Gp p) {
+    ptrs_.push_back(p);
+    vn_.defined(ValueKind::Ptr, uint32_t(ptrs_.size() - 1));
+    return jit::Ptr{uint32_t(ptrs_.size() - 1)};
+}
+
+jit::Vec X86Ops::remember(const OpKey& key, jit::Vec v) {
+    vn_.remember(key, ValueKind::Vec, v.id);
+    return v;
+}
+
+jit::Mask X86Ops::remember(const OpKey& key, jit::Mask m) {
+    vn_.remember(key, ValueKind::Mask, m.id);
+    return m;
+}
+
+jit::Ptr X86Ops::remember(const OpKey& key, jit::Ptr p) {
+    vn_.remember(key, ValueKind::Ptr, p.id);
+    return p;
 }
 
 Mem X86Ops::frame(int32_t offset) const { return ptr(frame_, offset); }
 
 // vpcmpeqd has no zmm destination (AVX-512 compares write k registers): ternary logic
-// with table 0xff sets every bit instead.
+// with table 0xff sets every bit instead. A fresh register each time, never shared: its
+// users overwrite it (Abs shifts it, AVX2's gather clears its mask).
 X86Ops::Vec X86Ops::all_ones() {
     Vec v = new_vec();
     if (avx512_) cc_.vpternlogd(v, v, v, imm(0xff));
@@ -66,6 +93,7 @@ X86Ops::Vec X86Ops::all_ones() {
     return v;
 }
 
+// Fresh each time too: a gather or scatter clears its mask register.
 X86Ops::KReg X86Ops::k_all() {
     KReg k = cc_.newKw();
     cc_.kxnorw(k, k, k);
@@ -73,6 +101,8 @@ X86Ops::KReg X86Ops::k_all() {
 }
 
 jit::Vec X86Ops::broadcast(float x) {
+    const OpKey key{op_code(Family::Broadcast), std::bit_cast<uint32_t>(x)};
+    if (auto hit = vn_.find(key)) return jit::Vec{*hit};
     Vec v = new_vec();
     if (x == 0.0f && !std::signbit(x)) {
         cc_.vxorps(v, v, v);
@@ -80,75 +110,109 @@ jit::Vec X86Ops::broadcast(float x) {
         Mem c = cc_.newConst(ConstPoolScope::kLocal, &x, 4);
         cc_.vbroadcastss(v, c);
     }
-    return add(v);
+    return remember(key, add(v));
 }
 
 jit::Vec X86Ops::load(int32_t offset) {
+    if (auto known = vn_.slot(offset, vec_bytes(), ValueKind::Vec)) return jit::Vec{*known};
     Vec v = new_vec();
     cc_.vmovups(v, frame(offset));
-    return add(v);
+    const jit::Vec loaded = add(v);
+    vn_.loaded(offset, vec_bytes(), ValueKind::Vec, loaded.id);
+    return loaded;
 }
 
-void X86Ops::store(int32_t offset, jit::Vec v) { cc_.vmovups(frame(offset), vec(v)); }
+void X86Ops::store(int32_t offset, jit::Vec v) {
+    cc_.vmovups(frame(offset), vec(v));
+    vn_.stored(offset, vec_bytes(), ValueKind::Vec, v.id);
+}
 
 // The frame is the running thread's own and every slot of it is valid memory, so a masked
 // store to it can rewrite the other lanes with their old bits. Slots are read back soon
 // after they are stored, and a load cannot take its data from a vmaskmovps or {k} store
 // in flight (measured on this project's AMD Zen 4: several cycles more per store and
 // reload); from a plain store it can. vblendvps selects on the sign bit, as vmaskmovps.
-void X86Ops::blend_into_frame(int32_t offset, Vec v, jit::Mask m) {
+// `old` holds the slot's bits (the slot's known value when there is one). Returns the
+// merged register, which the slot holds afterwards.
+X86Ops::Vec X86Ops::blend_into_frame(int32_t offset, Vec old, Vec v, jit::Mask m) {
     Vec merged = new_vec();
-    cc_.vmovups(merged, frame(offset));
-    if (avx512_) cc_.k(kmask(m)).vblendmps(merged, merged, v); // k ? v : old
-    else cc_.vblendvps(merged, merged, v, vmask(m));
+    if (avx512_) cc_.k(kmask(m)).vblendmps(merged, old, v); // k ? v : old
+    else cc_.vblendvps(merged, old, v, vmask(m));
     cc_.vmovups(frame(offset), merged);
+    return merged;
 }
 
-void X86Ops::store_masked(int32_t offset, jit::Vec v, jit::Mask m) { blend_into_frame(offset, vec(v), m); }
+void X86Ops::store_masked(int32_t offset, jit::Vec v, jit::Mask m) {
+    const Vec old = vec(load(offset));
+    const jit::Vec merged = add(blend_into_frame(offset, old, vec(v), m));
+    vn_.stored(offset, vec_bytes(), ValueKind::Vec, merged.id);
+}
 
 jit::Mask X86Ops::load_mask(int32_t offset) {
+    if (auto known = vn_.slot(offset, vec_bytes(), ValueKind::Mask)) return jit::Mask{*known};
     Vec v = new_vec();
     cc_.vmovups(v, frame(offset));
-    if (!avx512_) return add_vmask(v);
-    KReg k = cc_.newKw();
-    cc_.vpmovd2m(k, v);
-    return add_kmask(k);
+    jit::Mask loaded;
+    if (avx512_) {
+        KReg k = cc_.newKw();
+        cc_.vpmovd2m(k, v);
+        loaded = add_kmask(k);
+    } else {
+        loaded = add_vmask(v);
+    }
+    vn_.loaded(offset, vec_bytes(), ValueKind::Mask, loaded.id);
+    return loaded;
 }
 
 void X86Ops::store_mask(int32_t offset, jit::Mask m) {
-    if (!avx512_) {
+    if (avx512_) {
+        Vec v = new_vec();
+        cc_.vpmovm2d(v, kmask(m));
+        cc_.vmovups(frame(offset), v);
+    } else {
         cc_.vmovups(frame(offset), vmask(m));
-        return;
     }
-    Vec v = new_vec();
-    cc_.vpmovm2d(v, kmask(m));
-    cc_.vmovups(frame(offset), v);
+    vn_.stored(offset, vec_bytes(), ValueKind::Mask, m.id);
 }
 
+// The frame holds a mask slot as lanes of 0 / ~0; AVX2's mask registers are those lanes, so
+// the merged register is the slot's new mask. AVX-512's would need a k register again: the
+// slot is reloaded instead.
 void X86Ops::store_mask_masked(int32_t offset, jit::Mask v, jit::Mask m) {
     if (!avx512_) {
-        blend_into_frame(offset, vmask(v), m);
+        const Vec old = vmask(load_mask(offset));
+        const jit::Mask merged = add_vmask(blend_into_frame(offset, old, vmask(v), m));
+        vn_.stored(offset, vec_bytes(), ValueKind::Mask, merged.id);
         return;
     }
-    Vec bits = new_vec();
+    Vec bits = new_vec(), old = new_vec();
     cc_.vpmovm2d(bits, kmask(v));
-    blend_into_frame(offset, bits, m);
+    cc_.vmovups(old, frame(offset));
+    blend_into_frame(offset, old, bits, m);
+    vn_.clobbered(offset, vec_bytes());
 }
 
 jit::Ptr X86Ops::load_ptr(int32_t offset) {
+    if (auto known = vn_.slot(offset, 8, ValueKind::Ptr)) return jit::Ptr{*known};
     Gp p = cc_.newIntPtr();
     cc_.mov(p, qword_ptr(frame_, offset));
-    ptrs_.push_back(p);
-    return jit::Ptr{uint32_t(ptrs_.size() - 1)};
+    const jit::Ptr loaded = add_ptr(p);
+    vn_.loaded(offset, 8, ValueKind::Ptr, loaded.id);
+    return loaded;
 }
 
-void X86Ops::store_ptr(int32_t offset, jit::Ptr p) { cc_.mov(qword_ptr(frame_, offset), ptrs_[p.id]); }
+void X86Ops::store_ptr(int32_t offset, jit::Ptr p) {
+    cc_.mov(qword_ptr(frame_, offset), gp(p));
+    vn_.stored(offset, 8, ValueKind::Ptr, p.id);
+}
 
 jit::Ptr X86Ops::const_ptr(const void* p) {
+    const uint64_t bits = reinterpret_cast<uintptr_t>(p);
+    const OpKey key{op_code(Family::ConstPtr), uint32_t(bits), uint32_t(bits >> 32)};
+    if (auto hit = vn_.find(key)) return jit::Ptr{*hit};
     Gp g = cc_.newIntPtr();
     cc_.mov(g, imm(p));
-    ptrs_.push_back(g);
-    return jit::Ptr{uint32_t(ptrs_.size() - 1)};
+    return remember(key, add_ptr(g));
 }
 
 jit::Label X86Ops::new_label() {
@@ -156,7 +220,11 @@ jit::Label X86Ops::new_label() {
     return jit::Label{uint32_t(labels_.size() - 1)};
 }
 
-void X86Ops::bind(jit::Label l) { cc_.bind(labels_[l.id]); }
+// A join: what the code before computed does not hold on the other paths in.
+void X86Ops::bind(jit::Label l) {
+    cc_.bind(labels_[l.id]);
+    vn_.forget_all();
+}
 void X86Ops::jump(jit::Label l) { cc_.jmp(labels_[l.id]); }
 
 void X86Ops::branch_if_none(jit::Mask m, jit::Label l) {
@@ -179,7 +247,10 @@ void X86Ops::counter_step(jit::Counter c, int32_t limit_offset, jit::Label excee
     cc_.ja(labels_[exceeded.id]);
 }
 
+// Calls read and write the frame, and clobber every vector register: a value kept across
+// one would be spilled for the whole function, so nothing before a call is reused after it.
 void X86Ops::call_helper(jit::HelperFn fn, uint32_t site) {
+    vn_.forget_all();
     InvokeNode* call;
     cc_.invoke(&call, imm(reinterpret_cast<void*>(fn)), FuncSignatureT<void, void*, void*, uint32_t>(CallConvId::kHost));
     call->setArg(0, frame_);
@@ -188,6 +259,7 @@ void X86Ops::call_helper(jit::HelperFn fn, uint32_t site) {
 }
 
 void X86Ops::call_kernel(jit::KernelFn fn, int32_t in, int32_t out) {
+    vn_.forget_all();
     Gp a = cc_.newIntPtr(), b = cc_.newIntPtr();
     cc_.lea(a, ptr(frame_, in));
     cc_.lea(b, ptr(frame_, out));
@@ -198,6 +270,7 @@ void X86Ops::call_kernel(jit::KernelFn fn, int32_t in, int32_t out) {
 }
 
 void X86Ops::call_counted_kernel(jit::CountedKernelFn fn, int32_t in, int32_t out, uint32_t count) {
+    vn_.forget_all();
     Gp a = cc_.newIntPtr(), b = cc_.newIntPtr();
     cc_.lea(a, ptr(frame_, in));
     cc_.lea(b, ptr(frame_, out));

@@ -1,9 +1,11 @@
 // The x86-64 emitter of the vector ops (jit/common/vector_ops.h) on asmjit's x86::Compiler,
 // whose register allocator places the virtual registers: AVX2 with 8-lane ymm and ymm lane
-// masks, AVX-512 with 16-lane zmm and k-register masks.
+// masks, AVX-512 with 16-lane zmm and k-register masks. Pure ops and frame loads go through
+// local value numbering (value_numbering.h): straight-line code computes each value once.
 #pragma once
 
 #include "jit/common/vector_ops.h"
+#include "jit/x86/value_numbering.h"
 
 #include <asmjit/x86.h>
 
@@ -21,6 +23,8 @@ public:
     // After finalize: the stack bytes the functions use (the allocator's spill slots and
     // the scatter blocks).
     int stack_bytes() const;
+    // Ops and frame loads that value numbering replaced by an earlier value.
+    uint32_t reused_values() const { return vn_.reuses(); }
 
     void begin_function() override;
     void end_function() override;
@@ -81,15 +85,44 @@ private:
     using Gp = asmjit::x86::Gp;
     using Mem = asmjit::x86::Mem;
 
+    // The value-numbered operations (OpKey::op: family << 8 | sub-operation).
+    enum class Family : uint32_t {
+        Broadcast, Binary, Unary, Fma, Compare, Select, Pow2i, ExponentField, WithExponent, ElemOffsets,
+        MaskConst, MaskBinary, MaskNot, MaskSelect, MaskAny, MaskAll, PtrSelect, ConstPtr,
+    };
+    static uint32_t op_code(Family f, uint32_t sub = 0) { return uint32_t(f) << 8 | sub; }
+    // A value is reused while its last use is fewer than this many emitted ops back: further,
+    // the longer live range costs spills (measured in jit/x86/README.md).
+    static constexpr uint32_t kReuseWindow = 32;
+
     Vec new_vec();
     jit::Vec add(Vec v);
     jit::Mask add_vmask(Vec v); // AVX2: a ymm of 0 / ~0 lanes
     jit::Mask add_kmask(KReg k); // AVX-512
-    Vec& vec(jit::Vec v) { return vecs_[v.id]; }
-    Vec& vmask(jit::Mask m) { return vmasks_[m.id]; }
-    KReg& kmask(jit::Mask m) { return kmasks_[m.id]; }
+    jit::Ptr add_ptr(Gp p);
+    jit::Vec remember(const OpKey& key, jit::Vec v);
+    jit::Mask remember(const OpKey& key, jit::Mask m);
+    jit::Ptr remember(const OpKey& key, jit::Ptr p);
+    // Operand accessors: each use extends the value's live range for value numbering.
+    Vec& vec(jit::Vec v) {
+        vn_.used(ValueKind::Vec, v.id);
+        return vecs_[v.id];
+    }
+    Vec& vmask(jit::Mask m) {
+        vn_.used(ValueKind::Mask, m.id);
+        return vmasks_[m.id];
+    }
+    KReg& kmask(jit::Mask m) {
+        vn_.used(ValueKind::Mask, m.id);
+        return kmasks_[m.id];
+    }
+    Gp& gp(jit::Ptr p) {
+        vn_.used(ValueKind::Ptr, p.id);
+        return ptrs_[p.id];
+    }
+    uint32_t vec_bytes() const { return uint32_t(width()) * 4; }
     Mem frame(int32_t offset) const;
-    void blend_into_frame(int32_t offset, Vec v, jit::Mask m); // masked frame store: lanes of m
+    Vec blend_into_frame(int32_t offset, Vec old, Vec v, jit::Mask m); // masked frame store: lanes of m
     Vec all_ones(); // AVX2: every bit set
     KReg k_all();   // AVX-512: every lane set
     Gp mask_bits(jit::Mask m); // one bit per lane in a general register
@@ -107,6 +140,7 @@ private:
     std::vector<Gp> ptrs_;
     std::vector<Gp> counters_;
     std::vector<asmjit::Label> labels_;
+    ValueNumbering vn_{kReuseWindow};
 };
 
 } // namespace sljit::x86

@@ -11,6 +11,8 @@ using namespace asmjit::x86;
 // and negatives; min against count - 1 keeps the conversion in range), then
 // index * elem_bytes + lane * 4.
 jit::Vec X86Ops::elem_offsets(jit::Vec index, uint32_t count, uint32_t elem_bytes) {
+    const OpKey key{op_code(Family::ElemOffsets), index.id, count, elem_bytes};
+    if (auto hit = vn_.find(key)) return jit::Vec{*hit};
     jit::Vec zero = broadcast(0.0f);
     jit::Vec positive = select(compare(jit::CmpOp::Gt, index, zero), index, zero);
     Vec clamped = new_vec();
@@ -25,7 +27,7 @@ jit::Vec X86Ops::elem_offsets(jit::Vec index, uint32_t count, uint32_t elem_byte
     for (int l = 0; l < 16; ++l) lanes[l] = l * 4;
     Mem lane_offsets = cc_.newConst(ConstPoolScope::kLocal, lanes, size_t(width()) * 4);
     cc_.vpaddd(i, i, lane_offsets);
-    return add(i);
+    return remember(key, add(i));
 }
 
 // The destination is zeroed first so that it is live into the gather: the allocator then
@@ -50,6 +52,7 @@ void X86Ops::scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) {
         if (m.valid()) cc_.kmovw(k, kmask(m));
         else cc_.kxnorw(k, k, k);
         cc_.k(k).vscatterdps(ptr(frame_, vec(offsets), 0, base), vec(v));
+        vn_.frame_clobbered(); // the lanes' places are not known here
         return;
     }
     const int w = width();
@@ -80,6 +83,7 @@ void X86Ops::scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) {
         cc_.mov(dword_ptr(frame_, off, 0, base), x);
         cc_.bind(skip);
     }
+    vn_.frame_clobbered();
 }
 
 // Pointer arrays are uniform: lane 0's offset, which has no lane term, selects the element.
@@ -88,14 +92,14 @@ jit::Ptr X86Ops::load_ptr_indexed(int32_t base, jit::Vec offsets) {
     cc_.vmovd(off.r32(), vec(offsets).xmm());
     Gp p = cc_.newIntPtr();
     cc_.mov(p, qword_ptr(frame_, off, 0, base));
-    ptrs_.push_back(p);
-    return jit::Ptr{uint32_t(ptrs_.size() - 1)};
+    return add_ptr(p);
 }
 
 void X86Ops::store_ptr_indexed(int32_t base, jit::Vec offsets, jit::Ptr p) {
     Gp off = cc_.newUInt64();
     cc_.vmovd(off.r32(), vec(offsets).xmm());
-    cc_.mov(qword_ptr(frame_, off, 0, base), ptrs_[p.id]);
+    cc_.mov(qword_ptr(frame_, off, 0, base), gp(p));
+    vn_.frame_clobbered();
 }
 
 } // namespace sljit::x86

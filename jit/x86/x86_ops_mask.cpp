@@ -2,25 +2,34 @@
 // booleans are masks with every lane equal; any/all reduce to one and broadcast it back.
 #include "jit/x86/x86_ops.h"
 
+#include <algorithm>
+
 namespace sljit::x86 {
 
 using namespace asmjit;
 using namespace asmjit::x86;
 
 jit::Mask X86Ops::mask_const(bool value) {
+    const OpKey key{op_code(Family::MaskConst), value};
+    if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
         KReg k = cc_.newKw();
         if (value) cc_.kxnorw(k, k, k);
         else cc_.kxorw(k, k, k);
-        return add_kmask(k);
+        return remember(key, add_kmask(k));
     }
     Vec v = new_vec();
     if (value) cc_.vpcmpeqd(v, v, v);
     else cc_.vxorps(v, v, v);
-    return add_vmask(v);
+    return remember(key, add_vmask(v));
 }
 
+// And, Or and Xor are bitwise, so symmetric: one key for both operand orders.
 jit::Mask X86Ops::mask_binary(jit::MaskOp op, jit::Mask a, jit::Mask b) {
+    const bool symmetric = op != jit::MaskOp::AndNot;
+    const OpKey key{op_code(Family::MaskBinary, uint32_t(op)), symmetric ? std::min(a.id, b.id) : a.id,
+                    symmetric ? std::max(a.id, b.id) : b.id};
+    if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
         KReg k = cc_.newKw();
         switch (op) {
@@ -29,7 +38,7 @@ jit::Mask X86Ops::mask_binary(jit::MaskOp op, jit::Mask a, jit::Mask b) {
         case jit::MaskOp::Or: cc_.korw(k, kmask(a), kmask(b)); break;
         case jit::MaskOp::Xor: cc_.kxorw(k, kmask(a), kmask(b)); break;
         }
-        return add_kmask(k);
+        return remember(key, add_kmask(k));
     }
     Vec v = new_vec();
     switch (op) {
@@ -38,31 +47,35 @@ jit::Mask X86Ops::mask_binary(jit::MaskOp op, jit::Mask a, jit::Mask b) {
     case jit::MaskOp::Or: cc_.vorps(v, vmask(a), vmask(b)); break;
     case jit::MaskOp::Xor: cc_.vxorps(v, vmask(a), vmask(b)); break;
     }
-    return add_vmask(v);
+    return remember(key, add_vmask(v));
 }
 
 jit::Mask X86Ops::mask_not(jit::Mask a) {
+    const OpKey key{op_code(Family::MaskNot), a.id};
+    if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
         KReg k = cc_.newKw();
         cc_.knotw(k, kmask(a));
-        return add_kmask(k);
+        return remember(key, add_kmask(k));
     }
     Vec v = new_vec();
     cc_.vxorps(v, vmask(a), all_ones());
-    return add_vmask(v);
+    return remember(key, add_vmask(v));
 }
 
 jit::Mask X86Ops::mask_select(jit::Mask c, jit::Mask a, jit::Mask b) {
+    const OpKey key{op_code(Family::MaskSelect), c.id, a.id, b.id};
+    if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
         KReg t = cc_.newKw(), e = cc_.newKw(), k = cc_.newKw();
         cc_.kandw(t, kmask(c), kmask(a));
         cc_.kandnw(e, kmask(c), kmask(b)); // ~c & b
         cc_.korw(k, t, e);
-        return add_kmask(k);
+        return remember(key, add_kmask(k));
     }
     Vec v = new_vec();
     cc_.vblendvps(v, vmask(b), vmask(a), vmask(c));
-    return add_vmask(v);
+    return remember(key, add_vmask(v));
 }
 
 X86Ops::Gp X86Ops::mask_bits(jit::Mask m) {
@@ -91,29 +104,34 @@ jit::Mask X86Ops::mask_from_flag(CondCode cond) {
 }
 
 jit::Mask X86Ops::mask_any(jit::Mask m) {
+    const OpKey key{op_code(Family::MaskAny), m.id};
+    if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) cc_.kortestw(kmask(m), kmask(m));
     else cc_.vptest(vmask(m), vmask(m));
-    return mask_from_flag(CondCode::kNZ);
+    return remember(key, mask_from_flag(CondCode::kNZ));
 }
 
 jit::Mask X86Ops::mask_all(jit::Mask m) {
+    const OpKey key{op_code(Family::MaskAll), m.id};
+    if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
         cc_.kortestw(kmask(m), kmask(m)); // CF: every bit set
-        return mask_from_flag(CondCode::kC);
+        return remember(key, mask_from_flag(CondCode::kC));
     }
     Gp bits = mask_bits(m);
     cc_.cmp(bits, 0xff);
-    return mask_from_flag(CondCode::kE);
+    return remember(key, mask_from_flag(CondCode::kE));
 }
 
 jit::Ptr X86Ops::ptr_select(jit::Mask uniform_cond, jit::Ptr a, jit::Ptr b) {
+    const OpKey key{op_code(Family::PtrSelect), uniform_cond.id, a.id, b.id};
+    if (auto hit = vn_.find(key)) return jit::Ptr{*hit};
     Gp bits = mask_bits(uniform_cond);
     Gp d = cc_.newIntPtr();
-    cc_.mov(d, ptrs_[b.id]);
+    cc_.mov(d, gp(b));
     cc_.test(bits, 1);
-    cc_.cmov(CondCode::kNZ, d, ptrs_[a.id]);
-    ptrs_.push_back(d);
-    return jit::Ptr{uint32_t(ptrs_.size() - 1)};
+    cc_.cmov(CondCode::kNZ, d, gp(a));
+    return remember(key, add_ptr(d));
 }
 
 } // namespace sljit::x86

@@ -2,6 +2,8 @@
 // (AVX-512); comparisons write a lane-mask ymm or a k register.
 #include "jit/x86/x86_ops.h"
 
+#include <algorithm>
+
 namespace sljit::x86 {
 
 using namespace asmjit;
@@ -23,7 +25,11 @@ uint32_t predicate(jit::CmpOp op) {
 }
 } // namespace
 
+// No operand order is canonicalized: with two NaN operands the result is the first one's,
+// so a + b and b + a may differ in their bits.
 jit::Vec X86Ops::binary(jit::BinaryOp op, jit::Vec a, jit::Vec b) {
+    const OpKey key{op_code(Family::Binary, uint32_t(op)), a.id, b.id};
+    if (auto hit = vn_.find(key)) return jit::Vec{*hit};
     Vec d = new_vec();
     switch (op) {
     case jit::BinaryOp::Add: cc_.vaddps(d, vec(a), vec(b)); break;
@@ -34,10 +40,12 @@ jit::Vec X86Ops::binary(jit::BinaryOp op, jit::Vec a, jit::Vec b) {
     case jit::BinaryOp::Min: cc_.vminps(d, vec(b), vec(a)); break;
     case jit::BinaryOp::Max: cc_.vmaxps(d, vec(b), vec(a)); break;
     }
-    return add(d);
+    return remember(key, add(d));
 }
 
 jit::Vec X86Ops::unary(jit::UnaryOp op, jit::Vec a) {
+    const OpKey key{op_code(Family::Unary, uint32_t(op)), a.id};
+    if (auto hit = vn_.find(key)) return jit::Vec{*hit};
     Vec d = new_vec();
     switch (op) {
     case jit::UnaryOp::Neg: cc_.vxorps(d, vec(a), vec(broadcast(-0.0f))); break;
@@ -59,32 +67,42 @@ jit::Vec X86Ops::unary(jit::UnaryOp op, jit::Vec a) {
         break;
     }
     }
-    return add(d);
+    return remember(key, add(d));
 }
 
 jit::Vec X86Ops::fma(jit::Vec a, jit::Vec b, jit::Vec c) {
+    const OpKey key{op_code(Family::Fma), a.id, b.id, c.id};
+    if (auto hit = vn_.find(key)) return jit::Vec{*hit};
     Vec d = new_vec();
     cc_.vmovaps(d, vec(a));
     cc_.vfmadd213ps(d, vec(b), vec(c)); // d = d * b + c
-    return add(d);
+    return remember(key, add(d));
 }
 
+// Equality and inequality are symmetric (a mask has no NaN to propagate): one key for both
+// operand orders.
 jit::Mask X86Ops::compare(jit::CmpOp op, jit::Vec a, jit::Vec b) {
+    const bool symmetric = op == jit::CmpOp::Eq || op == jit::CmpOp::Ne;
+    const OpKey key{op_code(Family::Compare, uint32_t(op)), symmetric ? std::min(a.id, b.id) : a.id,
+                    symmetric ? std::max(a.id, b.id) : b.id};
+    if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
         KReg k = cc_.newKw();
         cc_.vcmpps(k, vec(a), vec(b), imm(predicate(op)));
-        return add_kmask(k);
+        return remember(key, add_kmask(k));
     }
     Vec m = new_vec();
     cc_.vcmpps(m, vec(a), vec(b), imm(predicate(op)));
-    return add_vmask(m);
+    return remember(key, add_vmask(m));
 }
 
 jit::Vec X86Ops::select(jit::Mask m, jit::Vec a, jit::Vec b) {
+    const OpKey key{op_code(Family::Select), m.id, a.id, b.id};
+    if (auto hit = vn_.find(key)) return jit::Vec{*hit};
     Vec d = new_vec();
     if (avx512_) cc_.k(kmask(m)).vblendmps(d, vec(b), vec(a)); // k ? a : b
     else cc_.vblendvps(d, vec(b), vec(a), vmask(m));          // m ? a : b
-    return add(d);
+    return remember(key, add(d));
 }
 
 } // namespace sljit::x86

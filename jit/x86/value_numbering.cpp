@@ -1,0 +1,84 @@
+// ValueNumbering: the op table, the frame's known contents, and the reach of each value.
+#include "jit/x86/value_numbering.h"
+
+#include <algorithm>
+
+namespace sljit::x86 {
+
+uint32_t& ValueNumbering::last_use(ValueKind kind, uint32_t id) {
+    std::vector<uint32_t>& uses = last_use_[size_t(kind)];
+    if (id >= uses.size()) uses.resize(size_t(id) + 1, 0);
+    return uses[id];
+}
+
+void ValueNumbering::defined(ValueKind kind, uint32_t id) {
+    ++clock_;
+    last_use(kind, id) = clock_;
+}
+
+void ValueNumbering::used(ValueKind kind, uint32_t id) { last_use(kind, id) = clock_; }
+
+bool ValueNumbering::in_reach(ValueKind kind, uint32_t id) const {
+    const std::vector<uint32_t>& uses = last_use_[size_t(kind)];
+    return id < uses.size() && clock_ - uses[id] < window_;
+}
+
+// FNV-1a over the key's words (Fowler, Noll, Vo: offset basis 2166136261, prime 16777619).
+size_t ValueNumbering::bucket(const OpKey& key) {
+    uint32_t h = 2166136261u;
+    for (uint32_t word : {key.op, key.a, key.b, key.c}) h = (h ^ word) * 16777619u;
+    return (h ^ (h >> 15)) & (kTableSize - 1);
+}
+
+std::optional<uint32_t> ValueNumbering::find(const OpKey& key) {
+    const Entry& e = table_[bucket(key)];
+    if (e.generation != generation_ || !(e.key == key) || !in_reach(e.kind, e.id)) return std::nullopt;
+    used(e.kind, e.id);
+    ++reuses_;
+    return e.id;
+}
+
+void ValueNumbering::remember(const OpKey& key, ValueKind kind, uint32_t id) {
+    table_[bucket(key)] = Entry{key, kind, id, generation_};
+}
+
+std::optional<uint32_t> ValueNumbering::slot(int32_t offset, uint32_t bytes, ValueKind kind) {
+    for (const Slot& s : slots_) {
+        if (s.offset != offset || s.bytes != bytes || s.kind != kind) continue;
+        if (!in_reach(s.kind, s.id)) return std::nullopt;
+        used(s.kind, s.id);
+        ++reuses_;
+        return s.id;
+    }
+    return std::nullopt;
+}
+
+void ValueNumbering::clobbered(int32_t offset, uint32_t bytes) {
+    const int64_t end = int64_t(offset) + bytes;
+    // Entries out of reach go too: they would never be reused, and scans stay short.
+    std::erase_if(slots_, [&](const Slot& s) {
+        return (s.offset < end && int64_t(s.offset) + s.bytes > offset) || !in_reach(s.kind, s.id);
+    });
+}
+
+void ValueNumbering::record_slot(int32_t offset, uint32_t bytes, ValueKind kind, uint32_t id) {
+    clobbered(offset, bytes);
+    slots_.push_back(Slot{offset, bytes, kind, id});
+}
+
+void ValueNumbering::stored(int32_t offset, uint32_t bytes, ValueKind kind, uint32_t id) {
+    ++clock_;
+    used(kind, id);
+    record_slot(offset, bytes, kind, id);
+}
+
+void ValueNumbering::loaded(int32_t offset, uint32_t bytes, ValueKind kind, uint32_t id) {
+    record_slot(offset, bytes, kind, id);
+}
+
+void ValueNumbering::forget_all() {
+    ++generation_;
+    slots_.clear();
+}
+
+} // namespace sljit::x86
