@@ -119,40 +119,4 @@ Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types
     return d;
 }
 
-namespace {
-
-void walk_region(const Region& r, bool div, const Divergence& d, const std::vector<Type>& types,
-                 const DivergentVisitor& visit) {
-    for (const Inst& i : r.insts) {
-        visit(i, div);
-        switch (i.op) {
-        case Opcode::If: {
-            bool v = div || (!i.ops.empty() && varying_value(types, i.ops[0]));
-            for (const Region& sub : i.regions) walk_region(sub, v, d, types, visit);
-            break;
-        }
-        case Opcode::Loop:
-            for (const Region& sub : i.regions) walk_region(sub, div || d.is_masked(i), d, types, visit);
-            break;
-        case Opcode::Illuminance:
-        case Opcode::Illuminate:
-        case Opcode::Solar:
-            for (const Region& sub : i.regions) walk_region(sub, true, d, types, visit);
-            break;
-        default:
-            for (const Region& sub : i.regions) walk_region(sub, div, d, types, visit);
-            break;
-        }
-        if (d.exits_masked(i)) div = true;
-    }
-}
-
-} // namespace
-
-void walk_divergent(const Function& fn, const Divergence& d, const std::vector<Type>& types,
-                    const DivergentVisitor& visit) {
-    for (const Slot& s : fn.slots) walk_region(s.init, false, d, types, visit);
-    walk_region(fn.body, false, d, types, visit);
-}
-
 } // namespace sljit::ir

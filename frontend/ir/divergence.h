@@ -4,7 +4,6 @@
 
 #include "frontend/ir/ir.h"
 
-#include <functional>
 #include <unordered_set>
 #include <vector>
 
@@ -27,24 +26,50 @@ struct Divergence {
     std::unordered_set<const Inst*> masked; // masked loops, fnblocks and escapes
     std::unordered_set<const Inst*> exits;  // constructs that a masked escape leaves
 
-    bool is_masked(const Inst& i) const { return masked.count(&i) != 0; }
+    // (Most functions have no masked construct: the empty tests skip hashing.)
+    bool is_masked(const Inst& i) const { return !masked.empty() && masked.count(&i) != 0; }
     // True when a masked escape inside `i` leaves it: afterwards fewer lanes may be live.
-    bool exits_masked(const Inst& i) const { return exits.count(&i) != 0; }
+    bool exits_masked(const Inst& i) const { return !exits.empty() && exits.count(&i) != 0; }
 };
 
 // `types` is indexed by value id (value_types(fn), or the analysis's current guess).
 Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types);
 
-// True when lanes may be off at this point for reasons of control flow alone: inside a
-// varying if, a masked loop or a lighting body, or after a construct that a masked escape
-// leaves. This is where the mask pass will put explicit masks.
-using DivergentVisitor = std::function<void(const Inst&, bool divergent)>;
-// Visits every instruction in program order (parameter initializers first, each starting
-// convergent), constructs before their regions.
-void walk_divergent(const Function& fn, const Divergence& d, const std::vector<Type>& types,
-                    const DivergentVisitor& visit);
-
 // Whether an if's condition is varying, given value types.
 bool varying_value(const std::vector<Type>& types, ValueId v);
+
+namespace detail {
+template <class Visit>
+void walk_divergent_region(const Region& r, bool div, const Divergence& d,
+                           const std::vector<Type>& types, Visit& visit) {
+    for (const Inst& i : r.insts) {
+        visit(i, div);
+        bool inner = div; // the divergence inside i's regions
+        if (i.op == Opcode::If)
+            inner = div || (!i.ops.empty() && varying_value(types, i.ops[0]));
+        else if (i.op == Opcode::Loop)
+            inner = div || d.is_masked(i);
+        else if (is_lighting(i.op))
+            inner = true;
+        for (const Region& sub : i.regions)
+            walk_divergent_region(sub, inner, d, types, visit);
+        if (!i.regions.empty() && d.exits_masked(i)) div = true;
+    }
+}
+} // namespace detail
+
+// Calls visit(inst, divergent) for every instruction in program order (parameter
+// initializers first, each starting convergent), constructs before their regions.
+// `divergent` is true when lanes may be off at this point for reasons of control flow
+// alone: inside a varying if, a masked loop or a lighting body, or after a construct that
+// a masked escape leaves. This is where the mask pass will put explicit masks. (A template,
+// so that the visitor inlines: the uniformity analysis runs it to a fixed point.)
+template <class Visit>
+void walk_divergent(const Function& fn, const Divergence& d, const std::vector<Type>& types,
+                    Visit&& visit) {
+    for (const Slot& s : fn.slots)
+        detail::walk_divergent_region(s.init, false, d, types, visit);
+    detail::walk_divergent_region(fn.body, false, d, types, visit);
+}
 
 } // namespace sljit::ir

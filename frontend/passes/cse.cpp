@@ -117,7 +117,8 @@ private:
             case Opcode::Store:
             case Opcode::StoreElem:
                 invalidate(i.slot);
-                if (i.op == Opcode::Store && i.mask == kNoValue) add_load(i.slot, kNoValue, i.ops[0]);
+                if (i.op == Opcode::Store && i.mask == kNoValue)
+                    add_load(i.slot, kNoValue, i.ops[0]);
                 continue;
             case Opcode::Load:
             case Opcode::LoadElem: {

@@ -27,23 +27,19 @@ public:
     explicit Dce(Function& fn) : fn_(fn) {}
 
     bool run() {
-        uses_ = count_uses(fn_);
-        read_ = slots_read(fn_);
-        // unuse() keeps uses_ exact, so another sweep can only find something when a slot
-        // stopped being read or a value lost its last use after its definition was swept.
+        count();
+        // unuse() keeps the use and read counts exact, so another sweep can only find
+        // something when a value or a slot lost its last use or read after the sweep passed
+        // its definition or a store to it.
         for (bool again = true; again;) {
             swept_.assign(fn_.next_value, 0);
-            late_unused_ = false;
+            store_kept_.assign(fn_.slots.size(), 0);
+            again_ = false;
             bool changed = false;
             for (Slot& s : fn_.slots) changed = region(s.init) || changed;
             changed = region(fn_.body) || changed;
             changed_ = changed_ || changed;
-            again = false;
-            if (changed) {
-                std::vector<bool> read = slots_read(fn_);
-                again = late_unused_ || read != read_;
-                read_ = std::move(read);
-            }
+            again = again_;
         }
         drop_unused_slots();
         return changed_;
@@ -65,8 +61,10 @@ private:
                 unuse(i);
                 gone_[base + k - 1] = 1;
                 removed = true;
-            } else if (i.result < swept_.size()) {
-                swept_[i.result] = 1;
+            } else {
+                if (i.result < swept_.size()) swept_[i.result] = 1;
+                bool store = i.op == Opcode::Store || i.op == Opcode::StoreElem;
+                if (store && i.slot < store_kept_.size()) store_kept_[i.slot] = 1;
             }
         }
         if (removed) {
@@ -82,16 +80,39 @@ private:
         return changed || removed;
     }
 
+    // Uses of every value, and reads of every slot (loads and by-reference arguments).
+    void count() {
+        uses_ = count_uses(fn_);
+        reads_.assign(fn_.slots.size(), 0);
+        walk(fn_, [&](const Inst& i) {
+            for_each_read(i, [&](SlotId s) {
+                if (s < reads_.size()) ++reads_[s];
+            });
+        });
+    }
+
+    template <class F> static void for_each_read(const Inst& i, F&& f) {
+        if (i.op == Opcode::Load || i.op == Opcode::LoadElem) f(i.slot);
+        for (const SlotArg& a : i.slot_args)
+            if (!a.out) f(a.slot);
+    }
+
     void unuse(const Inst& i) {
         walk_one(i, [&](const Inst& x) {
             for (ValueId v : x.ops) drop_use(v);
             drop_use(x.mask);
+            for_each_read(x, [&](SlotId s) { drop_read(s); });
         });
     }
 
     void drop_use(ValueId v) {
         if (v >= uses_.size() || !uses_[v]) return;
-        if (--uses_[v] == 0 && v < swept_.size() && swept_[v]) late_unused_ = true;
+        if (--uses_[v] == 0 && v < swept_.size() && swept_[v]) again_ = true;
+    }
+
+    void drop_read(SlotId s) {
+        if (s >= reads_.size() || !reads_[s]) return;
+        if (--reads_[s] == 0 && store_kept_[s]) again_ = true;
     }
 
     template <class F> static void walk_one(const Inst& i, F&& f) {
@@ -102,7 +123,7 @@ private:
     bool dead(const Inst& i) const {
         switch (i.op) {
         case Opcode::Store:
-        case Opcode::StoreElem: return is_local(fn_, i.slot) && !read_[i.slot];
+        case Opcode::StoreElem: return is_local(fn_, i.slot) && reads_[i.slot] == 0;
         case Opcode::If: return i.regions[0].empty() && i.regions[1].empty();
         case Opcode::FnBlock: return i.regions[0].empty();
         case Opcode::Loop:
@@ -139,11 +160,12 @@ private:
     }
 
     Function& fn_;
-    std::vector<uint32_t> uses_;
-    std::vector<bool> read_;
+    std::vector<uint32_t> uses_;  // by value id
+    std::vector<uint32_t> reads_; // by slot id
     std::vector<char> gone_;  // region()'s marks: dead instructions, innermost region last
     std::vector<char> swept_; // values whose definition this sweep has passed (and kept)
-    bool late_unused_ = false;
+    std::vector<char> store_kept_; // slots a store this sweep has passed (and kept) writes
+    bool again_ = false;           // the sweep left something that became dead behind it
     bool changed_ = false;
 };
 

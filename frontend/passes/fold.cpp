@@ -118,7 +118,7 @@ private:
 
     void fold(Inst& i) {
         if (i.op == Opcode::MaskEntry || i.op == Opcode::MaskLight) return;
-        std::vector<const Constant*> ops;
+        SmallVector<const Constant*, 4> ops; // operands fit inline: no allocation
         for (ValueId v : i.ops) {
             const Constant* c = konst(v);
             if (!c) break;
@@ -126,7 +126,7 @@ private:
         }
         if (ops.size() == i.ops.size() && !ops.empty()) {
             Constant out;
-            if (evaluate(i.op, i.imm, ops, out) && out.kind == i.type.kind) {
+            if (evaluate(i.op, i.imm, {ops.data(), ops.size()}, out) && out.kind == i.type.kind) {
                 become_const(i, out);
                 return;
             }

@@ -55,13 +55,20 @@ public:
     }
 
 private:
-    // The function as lowering starts: the body, rebuilt from scratch, moves out of fn;
-    // the slots (and their small initializers) are copied.
+    // The function as lowering starts: the body and the initializers, rebuilt from
+    // scratch, move out of fn; the slots are copied.
     static Function detach_body(Function& fn) {
         Region body = std::move(fn.body);
         fn.body = Region{};
+        std::vector<Region> inits;
+        inits.reserve(fn.slots.size());
+        for (Slot& s : fn.slots) {
+            inits.push_back(std::move(s.init));
+            s.init = Region{};
+        }
         Function orig = fn;
         orig.body = std::move(body);
+        for (size_t s = 0; s < inits.size(); ++s) orig.slots[s].init = std::move(inits[s]);
         return orig;
     }
 
@@ -174,10 +181,12 @@ private:
 
     // ----- lowering
 
-    ValueId lower(const Region& in, size_t begin, size_t end, Region& out, ValueId cur) {
+    // Straight-line instructions move from `in` to `out`; constructs are rebuilt, and stay
+    // in `in` (their addresses key the maps).
+    ValueId lower(Region& in, size_t begin, size_t end, Region& out, ValueId cur) {
         if (out.insts.empty()) out.insts.reserve(end - begin); // most copy one to one
         for (size_t k = begin; k < end; ++k) {
-            const Inst& i = in.insts[k];
+            Inst& i = in.insts[k];
             switch (i.op) {
             case Opcode::If: lower_if(i, out, cur); break;
             case Opcode::Loop:
@@ -201,28 +210,29 @@ private:
                     out.insts.push_back(shell(i));
                 }
                 break;
-            default: out.insts.push_back(masked_copy(i, cur)); break;
+            default: out.insts.push_back(masked(std::move(i), cur)); break;
             }
             if (!i.regions.empty() && d_.exits_masked(i)) cur = reload(out, cur);
         }
         return cur;
     }
 
-    Inst masked_copy(const Inst& i, ValueId cur) const {
-        Inst n = shell(i);
+    // A straight-line instruction, under the current mask when it writes lanes.
+    Inst masked(Inst&& i, ValueId cur) const {
+        Inst n = std::move(i);
         if (cur == kNoValue) return n;
         bool writes_varying = false;
-        if ((i.op == Opcode::Store || i.op == Opcode::StoreElem) && i.slot < orig_.slots.size())
-            writes_varying = orig_.slots[i.slot].type.varying;
+        if ((n.op == Opcode::Store || n.op == Opcode::StoreElem) && n.slot < orig_.slots.size())
+            writes_varying = orig_.slots[n.slot].type.varying;
         bool out_args = false;
-        for (const SlotArg& a : i.slot_args) out_args = out_args || a.out;
-        if (writes_varying || i.op == Opcode::CallSe || (i.op == Opcode::Call && out_args))
+        for (const SlotArg& a : n.slot_args) out_args = out_args || a.out;
+        if (writes_varying || n.op == Opcode::CallSe || (n.op == Opcode::Call && out_args))
             n.mask = cur;
         return n;
     }
 
     // A construct whose branches stay branches: same condition, same mask inside.
-    void lower_nested(const Inst& i, Region& out, ValueId cur) {
+    void lower_nested(Inst& i, Region& out, ValueId cur) {
         Inst n = shell(i);
         for (size_t k = 0; k < i.regions.size(); ++k) {
             scopes_.push_back({&i, static_cast<int>(k)});
@@ -232,7 +242,7 @@ private:
         out.insts.push_back(std::move(n));
     }
 
-    void lower_if(const Inst& i, Region& out, ValueId cur) {
+    void lower_if(Inst& i, Region& out, ValueId cur) {
         ValueId c = i.ops[0];
         if (c >= types_.size() || !types_[c].varying) return lower_nested(i, out, cur);
         // Each side runs under its own mask, and only when some lane takes it.
@@ -253,7 +263,7 @@ private:
         }
     }
 
-    void lower_masked_loop(const Inst& i, Region& out, ValueId cur) {
+    void lower_masked_loop(Inst& i, Region& out, ValueId cur) {
         ValueId m = materialize(cur);
         int n_loop = ++loop_count_;
         LoopSlots ls;
@@ -265,7 +275,7 @@ private:
         Inst n = shell(i);
 
         // cond: runs for the looping lanes; those whose condition fails stop looping.
-        const Region& cond = i.regions[0];
+        Region& cond = i.regions[0];
         scopes_.push_back({&i, 0});
         Region& nc = n.regions[0];
         ValueId r = load(nc, ls.run);
@@ -295,7 +305,7 @@ private:
         out.insts.push_back(std::move(n));
     }
 
-    void lower_fnblock(const Inst& i, Region& out, ValueId cur) {
+    void lower_fnblock(Inst& i, Region& out, ValueId cur) {
         if (!d_.is_masked(i)) return lower_nested(i, out, cur);
         SlotId live = new_mask_slot("fn" + std::to_string(++fnblock_count_) + ".live");
         fnblocks_[&i] = live;
@@ -303,7 +313,7 @@ private:
         lower_nested(i, out, cur);
     }
 
-    void lower_lighting(const Inst& i, Region& out, ValueId cur) {
+    void lower_lighting(Inst& i, Region& out, ValueId cur) {
         Inst n = shell(i);
         n.mask = materialize(cur);
         scopes_.push_back({&i, 0});
@@ -379,7 +389,7 @@ private:
     }
 
     Function& fn_;
-    const Function orig_; // lowered from; its instruction addresses key the maps below
+    Function orig_; // lowered from; its constructs' addresses key the maps below
     std::vector<Type> types_;
     Divergence d_;
     std::unordered_set<const Inst*> needs_iter_;
