@@ -1,12 +1,16 @@
-// Frontend compile time: preprocess + parse + check + lower (+ IR passes) of whole shaders.
+// Frontend compile time: preprocess + parse + check + lower (+ IR passes) of whole shaders;
+// passes_100_lines also reports the time of each IR pass.
 // Run: build/release/bench/sljit_bench_frontend [--benchmark_repetitions=10]
+#include "frontend/passes/pipeline.h"
 #include "frontend/pipeline.h"
 
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -41,6 +45,32 @@ void compile(benchmark::State& state, const std::string& path, Stage stage) {
     }
 }
 
+// The whole way, with the time of each IR pass as a counter (µs per compile; the second
+// dce is "dce.2").
+void compile_timing_passes(benchmark::State& state, const std::string& path) {
+    std::string text = read(path);
+    sljit::CompileOptions opts;
+    opts.verify = false;
+    opts.preprocess.include_dirs.push_back(path.substr(0, path.find_last_of('/')));
+    std::vector<sljit::passes::PassTime> times;
+    opts.pass_times = &times;
+    for (auto _ : state) {
+        auto c = sljit::compile_source(path, text, opts);
+        if (!c->ok()) {
+            state.SkipWithError("the benchmark shader does not compile");
+            return;
+        }
+        benchmark::DoNotOptimize(c->module.functions.data());
+    }
+    std::map<std::string, int> seen;
+    for (const sljit::passes::PassTime& t : times) {
+        int n = ++seen[t.pass];
+        std::string name = n == 1 ? t.pass : t.pass + ("." + std::to_string(n));
+        state.counters[name] =
+            benchmark::Counter(t.microseconds, benchmark::Counter::kAvgIterations);
+    }
+}
+
 const std::string kDir = SLJIT_SOURCE_DIR;
 
 } // namespace
@@ -55,6 +85,9 @@ BENCHMARK_CAPTURE(compile, check_100_lines, kDir + "/bench/shaders/frontend100.s
 BENCHMARK_CAPTURE(compile, lower_100_lines, kDir + "/bench/shaders/frontend100.sl", Stage::Lower)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(compile, to_ir_100_lines, kDir + "/bench/shaders/frontend100.sl", Stage::Optimize)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(compile_timing_passes, passes_100_lines,
+                  kDir + "/bench/shaders/frontend100.sl")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(compile, to_ir_plastic, kDir + "/shadeops/shaders/plastic.sl", Stage::Optimize)
     ->Unit(benchmark::kMicrosecond);

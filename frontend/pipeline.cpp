@@ -86,6 +86,7 @@ std::unique_ptr<Compilation> compile_source(const std::string& name, std::string
     }
     passes::PipelineOptions passes;
     passes.verify = options.verify;
+    passes.times = options.pass_times;
     passes.dump_after = wanted.empty() ? "" : wanted.size() == 1 ? wanted[0] : "all";
     Compilation* out = c.get();
     passes.dump = [out, wanted](std::string_view pass, const std::string& text) {

@@ -9,8 +9,13 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sljit {
+
+namespace passes {
+struct PassTime; // frontend/passes/pipeline.h
+}
 
 struct CompileOptions {
     PreprocessOptions preprocess;
@@ -19,6 +24,8 @@ struct CompileOptions {
     bool verify = true;        // run the IR verifier after lowering and each pass
     // "PASS" or "PASS1,PASS2": keep the IR after those passes in Compilation::dumped.
     std::string dump_after;
+    // When set, the time of each IR pass is added to it (passes::PipelineOptions::times).
+    std::vector<passes::PassTime>* pass_times = nullptr;
 };
 
 // Everything one compilation produced. Diagnostics point into `sources`.

@@ -6,6 +6,7 @@
 #include "frontend/ir/verifier.h"
 #include "frontend/passes/passes.h"
 
+#include <chrono>
 #include <cstdio>
 
 namespace sljit::passes {
@@ -26,7 +27,16 @@ public:
 
     void run(const char* name, bool (*pass)(ir::Function&)) {
         if (!result_.ok) return;
-        pass(fn_);
+        if (o_.times) {
+            auto start = std::chrono::steady_clock::now();
+            pass(fn_);
+            std::chrono::duration<double, std::micro> took =
+                std::chrono::steady_clock::now() - start;
+            if (o_.times->size() <= step_) o_.times->push_back({name});
+            (*o_.times)[step_++].microseconds += took.count();
+        } else {
+            pass(fn_);
+        }
         dump(name);
         check((std::string("after ") + name).c_str());
     }
@@ -60,6 +70,7 @@ private:
     ir::Function& fn_;
     const PipelineOptions& o_;
     PipelineResult result_;
+    size_t step_ = 0; // pass runs so far: the index into o_.times
 };
 
 } // namespace

@@ -18,6 +18,12 @@ constexpr bool kVerifyByDefault = false;
 constexpr bool kVerifyByDefault = true;
 #endif
 
+// The wall time of one pass of the pipeline, summed over the functions it ran on.
+struct PassTime {
+    const char* pass;
+    double microseconds = 0;
+};
+
 struct PipelineOptions {
     // Run the verifier on the input and after every pass; stop at the first failure.
     bool verify = kVerifyByDefault;
@@ -28,6 +34,9 @@ struct PipelineOptions {
     std::function<void(std::string_view pass, const std::string& text)> dump;
     // Renumber values 0, 1, 2, ... at the end (tidier dumps; ids change).
     bool renumber = false;
+    // When set, each pass's time is added to its entry, one per pass run in pipeline order
+    // (dce twice), appended on first use: pass the same vector to many runs to sum them.
+    std::vector<PassTime>* times = nullptr;
 };
 
 struct PipelineResult {
