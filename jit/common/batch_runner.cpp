@@ -3,6 +3,7 @@
 // interpreter (which writes back at the end) leaves the batch untouched on an error.
 #include "jit/common/batch_runner.h"
 
+#include "jit/common/group_layout.h"
 #include "jit/common/light_runtime.h"
 #include "jit/common/run_state.h"
 #include "jit/interp/light_geometry.h"
@@ -83,17 +84,17 @@ std::vector<bool> stored_first(const ir::Function& fn) {
     return first;
 }
 
-// Whether a call or a light can see slots the code does not name: a call that reads the
-// globals or every slot (message passing), lights reading the caller's slots.
+// Whether a call can see slots the code does not name: a call that reads the globals or
+// every slot (message passing); the group's lights see theirs (add_group_reads).
 bool slots_seen_by_calls(const ShaderProgram& p) {
-    if (!p.lights.empty()) return true;
     for (const CallSite& site : p.sites)
         if (site.reads_globals || site.reads_shader) return true;
     return false;
 }
 
 // The globals the code can read: those its instructions name but does not store first, Ng
-// (inline faceforward) and L (illuminate); all of them when calls or lights see them.
+// (inline faceforward), L (illuminate), and for a group what its lights read
+// (add_group_reads); all of them when calls see them.
 std::vector<bool> visible_slots(const ShaderProgram& p, const std::vector<bool>& first) {
     std::vector<bool> seen(p.fn.slots.size(), true);
     if (slots_seen_by_calls(p)) return seen;
@@ -108,6 +109,7 @@ std::vector<bool> visible_slots(const ShaderProgram& p, const std::vector<bool>&
     for (size_t s = 0; s < seen.size(); ++s) seen[s] = seen[s] && !first[s];
     mark(p.fn.find_slot("Ng"));
     mark(p.fn.find_slot("L"));
+    add_group_reads(p, seen);
     return seen;
 }
 

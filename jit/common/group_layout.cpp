@@ -4,6 +4,8 @@
 
 #include "jit/common/batch_runner.h"
 
+#include <algorithm>
+
 namespace sljit::jit {
 
 namespace {
@@ -31,6 +33,20 @@ bool stores_slot(const ir::Function& fn, ir::SlotId id) {
             if (a.out && a.slot == id) stored = true;
     });
     return stored;
+}
+
+// Whether region r reads one of `slots` outside an illuminance body.
+bool reads_outside_bodies(const ir::Region& r, const std::vector<ir::SlotId>& slots) {
+    auto listed = [&](ir::SlotId id) { return std::find(slots.begin(), slots.end(), id) != slots.end(); };
+    for (const ir::Inst& i : r.insts) {
+        if ((i.op == ir::Opcode::Load || i.op == ir::Opcode::LoadElem) && listed(i.slot)) return true;
+        for (const ir::SlotArg& a : i.slot_args)
+            if (listed(a.slot)) return true;
+        if (i.op == ir::Opcode::Illuminance) continue;
+        for (const ir::Region& sub : i.regions)
+            if (reads_outside_bodies(sub, slots)) return true;
+    }
+    return false;
 }
 
 class GroupLayout {
@@ -136,10 +152,19 @@ bool layout_group(ShaderProgram& p, const std::vector<GroupShader>& lights, std:
             if (slot.kind == ir::SlotKind::Global && numeric(slot.type.kind) && !slot.type.is_array())
                 lp.globals.push_back(light_global(p, g, lp.program.fn, ir::SlotId(s)));
         }
-    p.caller_I = g.caller_global("I", 3);
-    p.caller_N = g.caller_global("N", 3);
-    p.caller_Ng = g.caller_global("Ng", 3);
-    p.caller_P = g.caller_global("P", 3);
+    // R's inputs only for solar, ambient()'s position only for ambient lights: a staged
+    // global is copied every block.
+    bool solar = false, ambient = false;
+    for (const LightProgram& lp : p.lights) {
+        solar = solar || lp.uses_solar;
+        ambient = ambient || lp.ambient;
+    }
+    if (solar) {
+        p.caller_I = g.caller_global("I", 3);
+        p.caller_N = g.caller_global("N", 3);
+        p.caller_Ng = g.caller_global("Ng", 3);
+    }
+    if (ambient) p.caller_P = g.caller_global("P", 3);
     const int32_t end = g.take(0);
     if (g.too_large()) {
         error = "@" + p.fn.name + ": the group's frame needs more than 256 MiB per block";
@@ -147,6 +172,37 @@ bool layout_group(ShaderProgram& p, const std::vector<GroupShader>& lights, std:
     }
     p.frame_bytes = uint32_t(end);
     return true;
+}
+
+bool light_values_only_in_bodies(const ir::Function& fn) {
+    std::vector<ir::SlotId> slots;
+    for (const char* name : {"L", "Cl", "Ol"})
+        if (ir::SlotId id = fn.find_slot(name); id != ir::kNoSlot) slots.push_back(id);
+    if (reads_outside_bodies(fn.body, slots)) return false;
+    for (const ir::Slot& s : fn.slots)
+        if (s.kind == ir::SlotKind::Param && reads_outside_bodies(s.init, slots)) return false;
+    return true;
+}
+
+void add_group_reads(const ShaderProgram& p, std::vector<bool>& seen) {
+    auto mark = [&](const std::string& name, bool on) {
+        if (ir::SlotId id = p.fn.find_slot(name); id != ir::kNoSlot) seen[id] = on;
+    };
+    if (p.fn.kind != ir::ShaderKind::Light && light_values_only_in_bodies(p.fn))
+        for (const char* name : {"L", "Cl", "Ol"}) mark(name, false);
+    for (const LightProgram& lp : p.lights) {
+        for (const CallSite& site : lp.program.sites)
+            if (site.reads_shader) { // surface()
+                seen.assign(seen.size(), true);
+                return;
+            }
+        for (const LightGlobal& g : lp.globals)
+            if (g.source == LightGlobal::Source::CallerSlot) mark(lp.program.fn.slots[g.slot].name, true);
+    }
+    const std::pair<const CallerGlobal*, const char*> inputs[] = {
+        {&p.caller_I, "I"}, {&p.caller_N, "N"}, {&p.caller_Ng, "Ng"}, {&p.caller_P, "P"}};
+    for (const auto& [g, name] : inputs)
+        if (g->offset >= 0 && g->present < 0) mark(name, true); // the caller's slot, not a staged copy
 }
 
 } // namespace sljit::jit

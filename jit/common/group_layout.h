@@ -15,4 +15,15 @@ namespace sljit::jit {
 // sets frame_bytes. False with a message when a frame would be too large.
 bool layout_group(ShaderProgram& surface, const std::vector<GroupShader>& lights, std::string& error);
 
+// Whether fn reads L, Cl and Ol only inside illuminance bodies, where each light sets them
+// first (they are read-only there).
+bool light_values_only_in_bodies(const ir::Function& fn);
+
+// What a block copies from the batch for a group, by slot id, given `seen`, the globals the
+// surface's own code reads: also the slots its lights read when they run (their globals,
+// R's I, N and Ng, ambient()'s P; every slot when a light's message passing reads its
+// surface), but not L, Cl and Ol when they are light values only in bodies. After lowering,
+// which records the lights' call sites.
+void add_group_reads(const ShaderProgram& surface, std::vector<bool>& seen);
+
 } // namespace sljit::jit

@@ -7,6 +7,7 @@
 // lights the same way.
 #include "jit/common/lowering.h"
 
+#include "jit/common/group_layout.h"
 #include "jit/common/light_geometry_ops.h"
 #include "jit/common/light_ops.h"
 #include "jit/common/light_runtime.h"
@@ -37,59 +38,57 @@ const SlotStorage* light_v3(const LightProgram& lp, const char* name) {
     return &lp.program.layout.slots[id];
 }
 
-// Whether region r reads one of `slots` outside an illuminance body.
-bool reads_outside_bodies(const ir::Region& r, const std::vector<ir::SlotId>& slots) {
-    auto listed = [&](ir::SlotId id) { return std::find(slots.begin(), slots.end(), id) != slots.end(); };
-    for (const ir::Inst& i : r.insts) {
-        if ((i.op == ir::Opcode::Load || i.op == ir::Opcode::LoadElem) && listed(i.slot)) return true;
-        for (const ir::SlotArg& a : i.slot_args)
-            if (listed(a.slot)) return true;
-        if (i.op == ir::Opcode::Illuminance) continue;
-        for (const ir::Region& sub : i.regions)
-            if (reads_outside_bodies(sub, slots)) return true;
+// Whether fn stores one of the slots `names` (or passes it as an out argument).
+bool stores_any(const ir::Function& fn, std::initializer_list<const char*> names) {
+    bool stores = false;
+    for (const char* name : names) {
+        const ir::SlotId id = fn.find_slot(name);
+        if (id == ir::kNoSlot) continue;
+        ir::walk(fn, [&](const ir::Inst& i) {
+            stores = stores || ((i.op == ir::Opcode::Store || i.op == ir::Opcode::StoreElem) && i.slot == id);
+            for (const ir::SlotArg& a : i.slot_args) stores = stores || (a.out && a.slot == id);
+        });
     }
-    return false;
-}
-
-} // namespace
-
-bool Lowering::light_values_read_in_bodies_only(const ir::Function& fn) {
-    std::vector<ir::SlotId> slots;
-    for (const char* name : {"L", "Cl", "Ol"})
-        if (ir::SlotId id = fn.find_slot(name); id != ir::kNoSlot) slots.push_back(id);
-    if (reads_outside_bodies(fn.body, slots)) return false;
-    for (const ir::Slot& s : fn.slots)
-        if (s.kind == ir::SlotKind::Param && reads_outside_bodies(s.init, slots)) return false;
-    return true;
+    return stores;
 }
 
 // R of the caller's I, N and Ng as they are now (N stands in for a missing Ng), as
 // interp::GroupRunner::light_inputs computes it; 0 without I or N.
-std::vector<Vec> Lowering::reflection_for_lights() {
-    bool solar = false;
-    for (const LightProgram& lp : program_.lights) solar = solar || lp.uses_solar;
-    if (!solar) return {};
-    const CallerGlobal &gi = program_.caller_I, &gn = program_.caller_N, &gng = program_.caller_Ng;
-    if (gi.offset < 0 || gn.offset < 0) return std::vector<Vec>(3, ops_.broadcast(0.0f));
-    const int32_t lane = layout_.lane_bytes();
+std::vector<Vec> caller_reflection(VectorOps& ops, const ShaderProgram& p, int32_t lane) {
+    const CallerGlobal &gi = p.caller_I, &gn = p.caller_N, &gng = p.caller_Ng;
+    if (gi.offset < 0 || gn.offset < 0) return std::vector<Vec>(3, ops.broadcast(0.0f));
     auto load_v3 = [&](const CallerGlobal& g) {
         std::vector<Vec> v;
-        for (int c = 0; c < 3; ++c) v.push_back(ops_.load(g.offset + c * lane));
+        for (int c = 0; c < 3; ++c) v.push_back(ops.load(g.offset + c * lane));
         return v;
     };
     const std::vector<Vec> I = load_v3(gi), N = load_v3(gn);
     std::vector<Vec> Ng = gng.offset >= 0 ? load_v3(gng) : N;
     if (gng.offset >= 0 && gng.present >= 0) {
-        Mask has_ng = ops_.load_mask(gng.present);
-        for (size_t c = 0; c < 3; ++c) Ng[c] = ops_.select(has_ng, Ng[c], N[c]);
+        Mask has_ng = ops.load_mask(gng.present);
+        for (size_t c = 0; c < 3; ++c) Ng[c] = ops.select(has_ng, Ng[c], N[c]);
     }
-    std::vector<Vec> r = LightGeometryOps(ops_).reflection_direction(I, N, Ng);
-    Mask known = ops_.mask_const(true);
+    std::vector<Vec> r = LightGeometryOps(ops).reflection_direction(I, N, Ng);
+    Mask known = ops.mask_const(true);
     for (const CallerGlobal* g : {&gi, &gn})
-        if (g->present >= 0) known = ops_.mask_binary(MaskOp::And, known, ops_.load_mask(g->present));
+        if (g->present >= 0) known = ops.mask_binary(MaskOp::And, known, ops.load_mask(g->present));
     if (gi.present >= 0 || gn.present >= 0)
-        for (Vec& c : r) c = ops_.select(known, c, ops_.broadcast(0.0f));
+        for (Vec& c : r) c = ops.select(known, c, ops.broadcast(0.0f));
     return r;
+}
+
+} // namespace
+
+bool Lowering::light_values_read_in_bodies_only(const ir::Function& fn) { return light_values_only_in_bodies(fn); }
+
+// The cache key's R: per illuminance when a light uses R and the surface's code stores I,
+// N or Ng; else none, since R is then the same at every loop of a block, and a solar light
+// computes it when it runs.
+std::vector<Vec> Lowering::reflection_for_lights() {
+    bool solar = false;
+    for (const LightProgram& lp : program_.lights) solar = solar || lp.uses_solar;
+    if (!solar || !stores_any(fn_, {"I", "N", "Ng"})) return {};
+    return caller_reflection(ops_, program_, layout_.lane_bytes());
 }
 
 std::vector<Vec> Lowering::solar_light_direction(const std::vector<Vec>& reflection, ir::ValueId axis,
@@ -135,7 +134,7 @@ Mask Lowering::check_category(Ptr selector, uint32_t light, const std::string* k
 }
 
 // A fresh run of light `l` on `region` (light_set.cpp shade) unless its last run covers
-// those lanes at the same position (and R, when a light of the group uses it).
+// those lanes at the same position (and R, when it is part of the key: reflection_for_lights).
 void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection,
                          Mask region) {
     LightProgram& lp = program_.lights[l];
@@ -163,7 +162,10 @@ void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std
     for (int c = 0; c < 3; ++c) {
         ops_.store(base + ll.light_dir + c * lane, zero);
         ops_.store(base + ll.surface_point + c * lane, position[size_t(c)]);
-        if (!reflection.empty()) ops_.store(base + ll.reflection + c * lane, reflection[size_t(c)]);
+    }
+    if (lp.uses_solar) {
+        const std::vector<Vec> r = reflection.empty() ? caller_reflection(ops_, program_, lane) : reflection;
+        for (int c = 0; c < 3; ++c) ops_.store(base + ll.reflection + c * lane, r[size_t(c)]);
     }
     ops_.store_mask(base + ll.entry_mask, region);
     for (const LightGlobal& g : lp.globals) {
@@ -339,7 +341,7 @@ void Lowering::lower_ambient(const ir::Inst& inst) {
     const int32_t lane = layout_.lane_bytes();
     Vec zero = ops_.broadcast(0.0f);
     std::vector<Vec> sum(3, zero);
-    const CallerGlobal& at = program_.caller_P;
+    const CallerGlobal& at = program_.caller_P; // offset -1 without ambient lights
     if (at.offset >= 0) {
         Mask region = inst.mask != ir::kNoValue ? mask(inst.mask) : entry_mask();
         if (at.present >= 0) region = ops_.mask_binary(MaskOp::And, region, ops_.load_mask(at.present));

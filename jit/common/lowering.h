@@ -87,7 +87,7 @@ private:
     bool lower_group_call(const ir::Inst& inst); // true when it lowered the call
     void lower_lightsource(const ir::Inst& inst);
     void lower_ambient(const ir::Inst& inst);
-    // Light l's code on `region` at `position` (and R, empty when no light uses it).
+    // Light l's code on `region` at `position` (and R when it is part of the cache key).
     void run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection, Mask region);
     std::vector<Vec> reflection_for_lights();
     // solar(axis, angle)'s L and illuminate's or illuminance's cone test: inline when the

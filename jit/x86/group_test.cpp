@@ -193,11 +193,12 @@ TEST(X86Group, LightsOfTheTestTree) {
 }
 
 // solar() and solar(axis, angle), inline for a constant angle and through the interpreter's
-// formula for a computed one, at R of the caller's N as it is then: the surface turns N to
-// face the eye where s = 0.5, so at P = (0, 0, z) -R runs along the z axis, opposite the
-// axis (0, 0, -1) (any edge of the cone). -R inside and outside narrow and wide cones, axes
-// not of unit length; Ng missing from the batch (N stands in), I missing (R unknown: the
-// unit axis, or L = 0 for solar()).
+// formula for a computed one, at R of the caller's N as it is then (a later loop at the same
+// position but another N runs the solar lights again). The surface turns N to face the eye
+// where s = 0.5, so at P = (0, 0, z) -R runs along the z axis, opposite the axis (0, 0, -1)
+// (any edge of the cone). -R inside and outside narrow and wide cones, axes not of unit
+// length; Ng missing from the batch (N stands in), I missing (R unknown: the unit axis, or
+// L = 0 for solar()). plastic never changes N: R is computed only when a solar light runs.
 TEST(X86Group, SolarLights) {
     GroupShader surface = text(R"(
         surface solarsum() {
@@ -205,6 +206,8 @@ TEST(X86Group, SolarLights) {
             if (s > 0.4 && s < 0.6) N = normal(0, 0, -1);
             illuminance(P) { c += Cl + 3 * color(L); }
             illuminance(P, vector(0, 0, -1), 1.2) { c += 0.5 * Cl * color(L); }
+            N += normal(0.3, 0, 0); // the same position at another R: the solar lights run again
+            illuminance(P) { c += 0.25 * color(L); }
             Ci = c;
         })");
     GroupShader cones = text(R"(
