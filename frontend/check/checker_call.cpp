@@ -228,6 +228,7 @@ void Checker::check_call(Expr& e, Scope& scope, Type expected) {
                 function_->outer_uniform_writes.push_back(w);
             }
         }
+        if (function_ && o->user->uses_uniform_random) function_->uses_uniform_random = true;
         for (size_t i = 0; i < o->user->params.size() && i < e.args.size(); ++i) {
             const VarDecl& p = o->user->params[i];
             if (p.has_detail && p.detail == Detail::Uniform && !p.is_output && e.args[i]->varying)

@@ -44,6 +44,7 @@ void make_uniform(Expr& e) {
 bool Checker::take_uniform_random(Expr& value) {
     if (!value.varying || !varies_only_by_random(value)) return false;
     make_uniform(value);
+    if (function_) function_->uses_uniform_random = true;
     return true;
 }
 

@@ -114,7 +114,7 @@ void Lowering::lower_shader() {
         b_.end_param_init();
     }
     if (!shader_.body) return;
-    begin_uniform_random(*shader_.body);
+    begin_uniform_random();
     lower_block(*shader_.body);
 }
 

@@ -47,7 +47,7 @@ private:
     void declare_implicit_globals(const Overload& o);
 
     // Uniform random() (lower_random.cpp)
-    void begin_uniform_random(const Stmt& body);
+    void begin_uniform_random();
     ir::ValueId lower_uniform_random(const Expr& e);
     bool lower_inline_builtin(const Expr& e, const Overload& o, ir::ValueId& out);
 

@@ -4,46 +4,14 @@
 // invocation, so every backend, batch size and thread count gives the same numbers.
 #include "frontend/lower/lower_impl.h"
 
-#include <unordered_set>
-
 namespace sljit {
 
 using ir::ValueId;
 
-namespace {
-
-struct UniformRandomScan {
-    std::unordered_set<const FunctionDecl*> seen;
-
-    bool in(const Expr& e) {
-        if (e.uniform_random) return true;
-        if (e.kind == ExprKind::Call && e.callee && e.callee->user &&
-            seen.insert(e.callee->user).second && e.callee->user->body &&
-            in(*e.callee->user->body))
-            return true;
-        for (const auto& a : e.args)
-            if (in(*a)) return true;
-        return false;
-    }
-
-    bool in(const Stmt& s) {
-        for (const ExprPtr* e : {&s.expr, &s.cond, &s.init, &s.step})
-            if (*e && in(**e)) return true;
-        for (const auto& a : s.args)
-            if (in(*a)) return true;
-        for (const VarDecl& d : s.decls)
-            if (d.init && in(*d.init)) return true;
-        for (const auto& b : s.body)
-            if (in(*b)) return true;
-        return false;
-    }
-};
-
-} // namespace
-
-// The run count lives in one uniform local, zeroed where the body starts.
-void Lowering::begin_uniform_random(const Stmt& body) {
-    if (!UniformRandomScan().in(body)) return;
+// The run count lives in one uniform local, zeroed where the body starts (the checker notes
+// which functions reach a uniform random(), through their calls too).
+void Lowering::begin_uniform_random() {
+    if (!shader_.uses_uniform_random) return;
     random_count_ = b_.local("random.count", ir::uniform(ir::Kind::F32));
     b_.store(random_count_, b_.constant_f(0));
 }

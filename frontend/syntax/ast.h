@@ -131,6 +131,7 @@ struct FunctionDecl {
     // runs under varying control, and the lowering makes its result varying.
     bool has_varying_control = false;
     bool writes_params_varying = false; // some parameter is written_varying (symbols.h)
+    bool uses_uniform_random = false;   // it or a function it calls has a uniform random()
     // Uniform variables of enclosing functions it writes (itself or through its calls):
     // a call under a varying `if` must not make them differ per lane.
     std::vector<Symbol*> outer_uniform_writes;
