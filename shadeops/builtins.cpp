@@ -120,6 +120,9 @@ constexpr BuiltinSpec kBuiltins[] = {
     {"normal Deriv(normal, float)", kDerivs},
 
     // ---- random (a fresh value per point and per call) -------------------------------------
+    // PRMan's `uniform float random()` is the same call with a uniform variable taking its
+    // value: frontend/check/checker_random.cpp picks it, frontend/lower/lower_random.cpp
+    // computes it (one value for all points).
     {"float random()", kVaryingResult},
     {"point random()", kVaryingResult},
     {"color random()", kVaryingResult},
