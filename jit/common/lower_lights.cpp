@@ -38,6 +38,18 @@ const SlotStorage* light_v3(const LightProgram& lp, const char* name) {
     return &lp.program.layout.slots[id];
 }
 
+// Whether the code can run a light twice in one block: two lighting sites (illuminance,
+// ambient()), or one in a loop. Else no run is ever found in the light's cache.
+bool lights_may_rerun(const ir::Region& r, bool in_loop, int& sites) {
+    for (const ir::Inst& i : r.insts) {
+        const bool site = i.op == ir::Opcode::Illuminance || (ir::is_call(i.op) && i.name == "__ambientlights.c.");
+        if (site && (in_loop || ++sites > 1)) return true;
+        for (const ir::Region& sub : i.regions)
+            if (lights_may_rerun(sub, in_loop || i.op == ir::Opcode::Loop, sites)) return true;
+    }
+    return false;
+}
+
 // Whether fn stores one of the slots `names` (or passes it as an out argument).
 bool stores_any(const ir::Function& fn, std::initializer_list<const char*> names) {
     bool stores = false;
@@ -134,25 +146,33 @@ Mask Lowering::check_category(Ptr selector, uint32_t light, const std::string* k
 }
 
 // A fresh run of light `l` on `region` (light_set.cpp shade) unless its last run covers
-// those lanes at the same position (and R, when it is part of the key: reflection_for_lights).
+// those lanes at the same position (and R, when it is part of the key: reflection_for_lights);
+// no cache when the code runs each light at most once per block.
 void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection,
                          Mask region) {
     LightProgram& lp = program_.lights[l];
     const FrameLayout& ll = lp.program.layout;
     const int32_t lane = layout_.lane_bytes();
     Label done = ops_.new_label();
-    Mask covered = ops_.load_mask(lp.cache_lanes);
-    for (int c = 0; c < 3; ++c)
-        covered = ops_.mask_binary(MaskOp::And, covered,
-                                   ops_.compare(CmpOp::Eq, ops_.load(lp.cache_position + c * lane), position[size_t(c)]));
-    for (size_t c = 0; c < reflection.size(); ++c)
-        covered = ops_.mask_binary(MaskOp::And, covered,
-                                   ops_.compare(CmpOp::Eq, ops_.load(lp.cache_reflection + int32_t(c) * lane), reflection[c]));
-    ops_.branch_if_none(ops_.mask_binary(MaskOp::AndNot, region, covered), done);
+    int sites = 0;
+    if (!lights_may_rerun(fn_.body, false, sites)) {
+        ops_.branch_if_none(region, done);
+    } else {
+        Mask covered = ops_.load_mask(lp.cache_lanes);
+        for (int c = 0; c < 3; ++c)
+            covered = ops_.mask_binary(
+                MaskOp::And, covered, ops_.compare(CmpOp::Eq, ops_.load(lp.cache_position + c * lane), position[size_t(c)]));
+        for (size_t c = 0; c < reflection.size(); ++c)
+            covered = ops_.mask_binary(
+                MaskOp::And, covered,
+                ops_.compare(CmpOp::Eq, ops_.load(lp.cache_reflection + int32_t(c) * lane), reflection[c]));
+        ops_.branch_if_none(ops_.mask_binary(MaskOp::AndNot, region, covered), done);
 
-    ops_.store_mask(lp.cache_lanes, region);
-    for (int c = 0; c < 3; ++c) ops_.store(lp.cache_position + c * lane, position[size_t(c)]);
-    for (size_t c = 0; c < reflection.size(); ++c) ops_.store(lp.cache_reflection + int32_t(c) * lane, reflection[c]);
+        ops_.store_mask(lp.cache_lanes, region);
+        for (int c = 0; c < 3; ++c) ops_.store(lp.cache_position + c * lane, position[size_t(c)]);
+        for (size_t c = 0; c < reflection.size(); ++c)
+            ops_.store(lp.cache_reflection + int32_t(c) * lane, reflection[c]);
+    }
 
     // A fresh executor's state: every non-parameter slot zero, nothing lit, the region live.
     const int32_t base = lp.base;
