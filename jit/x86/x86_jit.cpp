@@ -36,6 +36,40 @@ public:
     std::vector<std::string> messages;
 };
 
+// A CodeHolder and a Compiler for one compile, kept per thread between compiles: asmjit's
+// zones keep their memory blocks when they are reset softly (as detaching does), so a
+// compile does not allocate, fault in and free them again. A nested compile on the same
+// thread gets a fresh pair. Nothing of a compile survives into the next: the reset detaches
+// the Compiler (its nodes, virtual registers and error handler go) and drops the code.
+class CompilerLease {
+public:
+    CompilerLease(const asmjit::Environment& environment, asmjit::ErrorHandler* errors)
+        : pair_(idle_ ? std::move(idle_) : std::make_unique<Pair>()) {
+        pair_->code.init(environment);
+        pair_->code.setErrorHandler(errors);
+        pair_->code.attach(&pair_->cc);
+    }
+    ~CompilerLease() {
+        pair_->code.reset();
+        idle_ = std::move(pair_);
+    }
+    CompilerLease(const CompilerLease&) = delete;
+    CompilerLease& operator=(const CompilerLease&) = delete;
+
+    asmjit::CodeHolder& code() { return pair_->code; }
+    asmjit::x86::Compiler& compiler() { return pair_->cc; }
+
+private:
+    struct Pair {
+        asmjit::CodeHolder code;
+        asmjit::x86::Compiler cc;
+    };
+    static thread_local std::unique_ptr<Pair> idle_;
+    std::unique_ptr<Pair> pair_;
+};
+
+thread_local std::unique_ptr<CompilerLease::Pair> CompilerLease::idle_;
+
 } // namespace
 
 struct Shader::Code {
@@ -134,11 +168,10 @@ std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const ParamMap* pa
         }
     }
 
-    asmjit::CodeHolder code;
-    code.init(runtime().environment());
     ErrorCollector collector;
-    code.setErrorHandler(&collector);
-    asmjit::x86::Compiler cc(&code);
+    CompilerLease lease(runtime().environment(), &collector);
+    asmjit::CodeHolder& code = lease.code();
+    asmjit::x86::Compiler& cc = lease.compiler();
     X86Ops ops(cc, t == Target::Avx512);
     const rt::Target kernels = t == Target::Avx512 ? rt::Target::Avx512 : rt::Target::Avx2;
     jit::Lowering lowering(program, ops, kernels, options.approximate_math);
