@@ -142,15 +142,17 @@ private:
                 if (a.slot < named.size()) named[a.slot] = true;
         });
         std::vector<SlotId> map(fn_.slots.size(), kNoSlot);
-        std::vector<Slot> kept;
+        SlotId next = 0;
         for (size_t s = 0; s < fn_.slots.size(); ++s) {
-            if (is_local(fn_, static_cast<SlotId>(s)) && !named[s]) {
-                changed_ = true;
-                continue;
-            }
-            map[s] = static_cast<SlotId>(kept.size());
-            kept.push_back(std::move(fn_.slots[s]));
+            if (is_local(fn_, static_cast<SlotId>(s)) && !named[s]) continue;
+            map[s] = next++;
         }
+        if (next == fn_.slots.size()) return; // nothing to drop: the ids stay
+        changed_ = true;
+        std::vector<Slot> kept;
+        kept.reserve(next);
+        for (size_t s = 0; s < fn_.slots.size(); ++s)
+            if (map[s] != kNoSlot) kept.push_back(std::move(fn_.slots[s]));
         fn_.slots = std::move(kept);
         walk(fn_, [&](Inst& i) {
             if (i.slot < map.size()) i.slot = map[i.slot];

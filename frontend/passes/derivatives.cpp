@@ -139,7 +139,8 @@ void Context::rewrite_region(Region& r) {
         if (!rebuilding && keep && scratch_.insts.empty()) continue;
         if (!rebuilding) {
             rebuilding = true;
-            rebuilt.reserve(r.insts.size() + scratch_.insts.size());
+            // Room for about one partial per instruction, so that growing seldom moves all.
+            rebuilt.reserve(2 * r.insts.size() + scratch_.insts.size());
             for (size_t j = 0; j < k; ++j) rebuilt.push_back(std::move(r.insts[j]));
         }
         if (keep) rebuilt.push_back(std::move(r.insts[k]));

@@ -109,11 +109,19 @@ private:
         }
     }
 
+    // Remembers constants, and the definitions identity() looks through.
     void record(const Inst& i) {
         if (i.result >= consts_.size()) return;
-        Constant c;
-        if (constant_of(i, c)) consts_[i.result] = c;
-        defs_[i.result] = Def{i.op, i.imm, i.ops};
+        if (i.op == Opcode::Const) {
+            Constant c;
+            if (constant_of(i, c)) consts_[i.result] = std::move(c);
+            return;
+        }
+        if (looked_through(i.op)) defs_[i.result] = Def{i.op, i.imm, i.ops};
+    }
+    static bool looked_through(Opcode op) {
+        return op == Opcode::FNeg || op == Opcode::Not || op == Opcode::Make3 ||
+               op == Opcode::Splat || op == Opcode::Insert;
     }
 
     void fold(Inst& i) {

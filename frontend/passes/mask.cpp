@@ -210,17 +210,19 @@ private:
                     out.insts.push_back(shell(i));
                 }
                 break;
-            default: out.insts.push_back(masked(std::move(i), cur)); break;
+            default:
+                out.insts.push_back(std::move(i));
+                mask_if_writing(out.insts.back(), cur);
+                break;
             }
             if (!i.regions.empty() && d_.exits_masked(i)) cur = reload(out, cur);
         }
         return cur;
     }
 
-    // A straight-line instruction, under the current mask when it writes lanes.
-    Inst masked(Inst&& i, ValueId cur) const {
-        Inst n = std::move(i);
-        if (cur == kNoValue) return n;
+    // A straight-line instruction runs under the current mask when it writes lanes.
+    void mask_if_writing(Inst& n, ValueId cur) const {
+        if (cur == kNoValue) return;
         bool writes_varying = false;
         if ((n.op == Opcode::Store || n.op == Opcode::StoreElem) && n.slot < orig_.slots.size())
             writes_varying = orig_.slots[n.slot].type.varying;
@@ -228,7 +230,6 @@ private:
         for (const SlotArg& a : n.slot_args) out_args = out_args || a.out;
         if (writes_varying || n.op == Opcode::CallSe || (n.op == Opcode::Call && out_args))
             n.mask = cur;
-        return n;
     }
 
     // A construct whose branches stay branches: same condition, same mask inside.

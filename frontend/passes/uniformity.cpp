@@ -25,7 +25,19 @@ public:
         }
         types_ = value_types(fn_);
         for (Type& t : types_) t.varying = false;
-        for (bool changed = true; changed;) changed = iterate();
+        // The divergence depends on the types of if and loop conditions only: it is
+        // recomputed when one of those changed, not every iteration.
+        is_condition_.assign(types_.size(), false);
+        walk(fn_, [&](const Inst& i) {
+            if ((i.op == Opcode::If || i.op == Opcode::Cond) && !i.ops.empty() &&
+                i.ops[0] < is_condition_.size())
+                is_condition_[i.ops[0]] = true;
+        });
+        for (bool changed = true; changed;) {
+            if (divergence_stale_) d_ = analyze_divergence(fn_, types_);
+            divergence_stale_ = false;
+            changed = iterate();
+        }
         return apply();
     }
 
@@ -35,8 +47,7 @@ private:
     // One pass over the function with the divergence of the current guess.
     bool iterate() {
         bool changed = false;
-        Divergence d = analyze_divergence(fn_, types_);
-        walk_divergent(fn_, d, types_, [&](const Inst& i, bool divergent) {
+        walk_divergent(fn_, d_, types_, [&](const Inst& i, bool divergent) {
             bool v = false;
             for (ValueId o : i.ops) v = v || is_varying(o);
             switch (i.op) {
@@ -69,6 +80,7 @@ private:
             if (i.has_result() && i.result < types_.size() && types_[i.result].varying != v) {
                 types_[i.result].varying = v;
                 changed = true;
+                if (is_condition_[i.result]) divergence_stale_ = true;
             }
         });
         return changed;
@@ -112,6 +124,9 @@ private:
     std::vector<bool> slot_varying_;
     std::vector<bool> declared_uniform_;
     std::vector<Type> types_;
+    std::vector<bool> is_condition_; // by value id: the condition of some if or loop
+    Divergence d_;                   // of the current guess
+    bool divergence_stale_ = true;
 };
 
 } // namespace
