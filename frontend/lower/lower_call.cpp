@@ -91,6 +91,7 @@ ValueId Lowering::lower_builtin(const Expr& e, const Overload& o) {
     // A message (surface("x", v), lightsource(…)) may bring a per-point value: into a
     // variable declared varying it must stay varying, whatever the call's arguments are.
     bool varying_message_target = false;
+    std::vector<std::pair<size_t, const Expr*>> direct_outs; // out arguments naming a variable
     size_t np = sig.params.size();
     size_t i = 0;
     for (; i < np && i < e.args.size(); ++i) {
@@ -99,6 +100,7 @@ ValueId Lowering::lower_builtin(const Expr& e, const Overload& o) {
         if (p.is_output) {
             writes = true;
             if (a.kind == ExprKind::Ident && a.symbol) {
+                direct_outs.push_back({args.size(), &a});
                 args.push_back(ir::CallArg::slot_out(slot_of(*a.symbol)));
                 varying_message_target |= a.symbol->detail == Detail::Varying;
             } else {
@@ -142,6 +144,20 @@ ValueId Lowering::lower_builtin(const Expr& e, const Overload& o) {
     bool varying_result = (o.flags & (kVaryingResult | kReadsGlobals | kTexture | kNeedsLights)) ||
                           ((o.flags & kMessage) && varying_message_target);
     ir::Type type = ir_type(sig.return_type, varying_result);
+    // A varying call may write only varying slots. The checker allows this store when the
+    // arguments it sees are uniform; a parameter bound to a varying argument can make the
+    // call vary here: say so, and write a varying stand-in so the IR stays valid.
+    bool call_varies = type.varying;
+    for (const ir::CallArg& a : args)
+        call_varies |= a.slot == ir::kNoSlot ? b_.type_of(a.value).varying
+                                             : !a.out && fn_.slots[a.slot].type.varying;
+    for (const auto& [k, target] : direct_outs) {
+        if (!call_varies || fn_.slots[args[k].slot].type.varying) continue;
+        diags_.error(target->loc, "\"" + target->name + "\" is uniform, but " + o.name +
+                                      "() writes a value here that varies from point to point" +
+                                      call_context() + " (declare \"" + target->name + "\" varying)");
+        args[k] = ir::CallArg::slot_out(b_.local("out", ir_type(target->type, true)));
+    }
     // random() must give a new value at each call: it is a side effect, like printf, and
     // so is any call that writes through an output argument.
     bool side_effect = writes || (o.flags & (kSideEffect | kVaryingResult));

@@ -148,6 +148,14 @@ void Lowering::store_to(const Expr& target, ValueId value) {
     }
 }
 
+// ", in the call of f() on line 12": where an inlined body runs, for diagnostics whose
+// cause is the arguments of that call.
+std::string Lowering::call_context() const {
+    if (inline_stack_.empty()) return "";
+    const InlineFrame& f = inline_stack_.back();
+    return ", in the call of " + f.fn->name + "() on line " + std::to_string(f.call.line);
+}
+
 // The checker's rules keep uniform stores valid; where the lowering's types are more
 // cautious than the checker (a call's result through paths it cannot see), this reports the
 // store in the user's terms instead of producing IR the verifier rejects.
@@ -159,10 +167,11 @@ bool Lowering::uniform_store_ok(ir::SlotId slot, ValueId value, SourceLoc loc) {
     bool under_varying_if = varying_if_depth_ > (depth == slot_if_depth_.end() ? 0 : depth->second);
     if (b_.type_of(value).varying)
         diags_.error(loc, "\"" + name + "\" is uniform, but the value stored here varies from "
-                          "point to point (declare \"" + name + "\" varying)");
+                          "point to point" + call_context() + " (declare \"" + name + "\" varying)");
     else if (under_varying_if)
         diags_.error(loc, "\"" + name + "\" is uniform, but this store is under a condition that "
-                          "varies from point to point (declare \"" + name + "\" varying)");
+                          "varies from point to point" + call_context() + " (declare \"" + name +
+                          "\" varying)");
     else
         return true;
     return false;

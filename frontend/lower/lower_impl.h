@@ -39,6 +39,7 @@ private:
     ir::ValueId lower_index_load(const Expr& e);
     void store_to(const Expr& target, ir::ValueId value);
     bool uniform_store_ok(ir::SlotId slot, ir::ValueId value, SourceLoc loc);
+    std::string call_context() const;
     ir::ValueId space_transform(const char* fn, Type t, const std::string& from, ir::ValueId v);
 
     // Calls (lower_call.cpp)
