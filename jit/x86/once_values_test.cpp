@@ -3,6 +3,7 @@
 // the float interpreter bit for bit: tails of every length, parameter overrides, uniform
 // globals, two threads running one compiled shader. The shaders are compiled without the
 // link step, so their parameters stay uniform variables (sljit's --no-specialize).
+#include "jit/common/batch_runner.h"
 #include "jit/common/frame_layout.h"
 #include "jit/x86/test_support.h"
 #include "tools/grid.h"
@@ -139,6 +140,26 @@ TEST(OnceValuePlan, CallsNotEveryRunReachesStayInTheBlock) {
     EXPECT_FALSE(computed_once(l, find(fn, call_to("sqrt.")))) << "after a uniform return";
     EXPECT_TRUE(copied(l, find(fn, uniform_op(ir::Opcode::FcmpEq)))) << "space == \"current\"";
     EXPECT_TRUE(copied(l, find(fn, uniform_op(ir::Opcode::FcmpGt)))) << "mode > 0";
+}
+
+// The batch runner zeroes the frame between blocks but never a copy (they are computed on
+// the first block only).
+TEST(OnceValuePlan, BlockClearsLeaveTheCopies) {
+    for (const char* source : {kAfterVaryingIf, kUniformLoop, kGuardedCalls}) {
+        jit::ShaderProgram p;
+        p.fn = compile_shader(source);
+        p.layout = layout_of(p.fn);
+        p.frame_bytes = p.layout.total;
+        size_t copies = 0;
+        for (const jit::OnceValue& v : p.layout.once) {
+            if (v.copy < 0) continue;
+            EXPECT_LT(uint32_t(v.copy), p.layout.params_end);
+            ++copies;
+        }
+        EXPECT_GT(copies, 0u) << "@" << p.fn.name;
+        for (const auto& [begin, end] : jit::plan_block_io(p).clears)
+            EXPECT_GE(begin, p.layout.params_end) << "@" << p.fn.name << " clears [" << begin << ", " << end << ")";
+    }
 }
 
 TEST(OnceValuePlan, NoneWhenInitializersRunPerBlock) {
