@@ -100,6 +100,17 @@ X86Ops::KReg X86Ops::k_all() {
     return k;
 }
 
+// vblendmps {k} writes every lane, but asmjit's allocator takes any {k} destination as
+// merged into, so a fresh one would be read uninitialized: a stack slot and a load per blend
+// (most of AVX-512's spills). A copy of if_clear, then a masked move, reads only what the
+// allocator sees defined; the copy is free when if_clear dies here (the same register).
+X86Ops::Vec X86Ops::blend_k(KReg k, Vec if_set, Vec if_clear) {
+    Vec d = new_vec();
+    cc_.vmovaps(d, if_clear);
+    cc_.k(k).vmovaps(d, if_set);
+    return d;
+}
+
 jit::Vec X86Ops::broadcast(float x) {
     const OpKey key{op_code(Family::Broadcast), std::bit_cast<uint32_t>(x)};
     if (auto hit = vn_.find(key)) return jit::Vec{*hit};
@@ -135,9 +146,13 @@ void X86Ops::store(int32_t offset, jit::Vec v) {
 // `old` holds the slot's bits (the slot's known value when there is one). Returns the
 // merged register, which the slot holds afterwards.
 X86Ops::Vec X86Ops::blend_into_frame(int32_t offset, Vec old, Vec v, jit::Mask m) {
-    Vec merged = new_vec();
-    if (avx512_) cc_.k(kmask(m)).vblendmps(merged, old, v); // k ? v : old
-    else cc_.vblendvps(merged, old, v, vmask(m));
+    Vec merged;
+    if (avx512_) {
+        merged = blend_k(kmask(m), v, old);
+    } else {
+        merged = new_vec();
+        cc_.vblendvps(merged, old, v, vmask(m));
+    }
     cc_.vmovups(frame(offset), merged);
     return merged;
 }

@@ -126,6 +126,7 @@ private:
     Vec all_ones(); // AVX2: every bit set
     KReg k_all();   // AVX-512: every lane set
     Gp mask_bits(jit::Mask m); // one bit per lane in a general register
+    Vec blend_k(KReg k, Vec if_set, Vec if_clear); // AVX-512: per lane k ? if_set : if_clear
     jit::Mask mask_from_flag(asmjit::x86::CondCode cc); // uniform: every lane = the flag
 
     asmjit::x86::Compiler& cc_;

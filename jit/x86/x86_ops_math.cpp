@@ -99,9 +99,9 @@ jit::Mask X86Ops::compare(jit::CmpOp op, jit::Vec a, jit::Vec b) {
 jit::Vec X86Ops::select(jit::Mask m, jit::Vec a, jit::Vec b) {
     const OpKey key{op_code(Family::Select), m.id, a.id, b.id};
     if (auto hit = vn_.find(key)) return jit::Vec{*hit};
+    if (avx512_) return remember(key, add(blend_k(kmask(m), vec(a), vec(b))));
     Vec d = new_vec();
-    if (avx512_) cc_.k(kmask(m)).vblendmps(d, vec(b), vec(a)); // k ? a : b
-    else cc_.vblendvps(d, vec(b), vec(a), vmask(m));          // m ? a : b
+    cc_.vblendvps(d, vec(b), vec(a), vmask(m)); // m ? a : b
     return remember(key, add(d));
 }
 
