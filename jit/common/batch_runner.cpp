@@ -352,6 +352,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
     for (const LightProgram& lp : p.lights)
         std::memcpy(frame.get() + lp.base + lp.program.layout.loop_limit, &limit, sizeof limit);
     stage_globals(p, batch, frame.get(), inputs);
+    const bool cached_lights = !p.lights.empty() && lights_may_rerun(p.fn);
     uint32_t mask_count = 0;
     for (size_t start = 0; start < n; start += size_t(w)) {
         const uint32_t count = uint32_t(std::min(n - start, size_t(w)));
@@ -369,7 +370,8 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         st.block_count = count;
         st.call_options.first_point_index = options.first_point_index + uint32_t(start);
         st.prints_block.assign(p.sites.size(), 0);
-        for (const LightProgram& lp : p.lights) std::memset(frame.get() + lp.cache_lanes, 0, size_t(w) * 4); // no run cached
+        if (cached_lights) // no run cached yet
+            for (const LightProgram& lp : p.lights) std::memset(frame.get() + lp.cache_lanes, 0, size_t(w) * 4);
         for (size_t l = 0; l < p.lights.size(); ++l) {
             const LightProgram& lp = p.lights[l];
             RunState& ls = *st.lights[l];

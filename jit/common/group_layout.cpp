@@ -49,6 +49,16 @@ bool reads_outside_bodies(const ir::Region& r, const std::vector<ir::SlotId>& sl
     return false;
 }
 
+bool lighting_sites_rerun(const ir::Region& r, bool in_loop, int& sites) {
+    for (const ir::Inst& i : r.insts) {
+        const bool site = i.op == ir::Opcode::Illuminance || (ir::is_call(i.op) && i.name == "__ambientlights.c.");
+        if (site && (in_loop || ++sites > 1)) return true;
+        for (const ir::Region& sub : i.regions)
+            if (lighting_sites_rerun(sub, in_loop || i.op == ir::Opcode::Loop, sites)) return true;
+    }
+    return false;
+}
+
 class GroupLayout {
 public:
     GroupLayout(ShaderProgram& p) : p_(p), lane_(uint64_t(p.layout.width) * 4), at_(p.layout.total) {}
@@ -172,6 +182,11 @@ bool layout_group(ShaderProgram& p, const std::vector<GroupShader>& lights, std:
     }
     p.frame_bytes = uint32_t(end);
     return true;
+}
+
+bool lights_may_rerun(const ir::Function& fn) {
+    int sites = 0;
+    return lighting_sites_rerun(fn.body, false, sites);
 }
 
 bool light_values_only_in_bodies(const ir::Function& fn) {

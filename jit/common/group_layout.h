@@ -15,6 +15,11 @@ namespace sljit::jit {
 // sets frame_bytes. False with a message when a frame would be too large.
 bool layout_group(ShaderProgram& surface, const std::vector<GroupShader>& lights, std::string& error);
 
+// Whether fn can run a light twice in one block: two lighting sites (illuminance,
+// ambient()), or one in a loop. Else no light run is ever found in the light's cache, so
+// the code keeps none.
+bool lights_may_rerun(const ir::Function& fn);
+
 // Whether fn reads L, Cl and Ol only inside illuminance bodies, where each light sets them
 // first (they are read-only there).
 bool light_values_only_in_bodies(const ir::Function& fn);

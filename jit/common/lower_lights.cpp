@@ -38,18 +38,6 @@ const SlotStorage* light_v3(const LightProgram& lp, const char* name) {
     return &lp.program.layout.slots[id];
 }
 
-// Whether the code can run a light twice in one block: two lighting sites (illuminance,
-// ambient()), or one in a loop. Else no run is ever found in the light's cache.
-bool lights_may_rerun(const ir::Region& r, bool in_loop, int& sites) {
-    for (const ir::Inst& i : r.insts) {
-        const bool site = i.op == ir::Opcode::Illuminance || (ir::is_call(i.op) && i.name == "__ambientlights.c.");
-        if (site && (in_loop || ++sites > 1)) return true;
-        for (const ir::Region& sub : i.regions)
-            if (lights_may_rerun(sub, in_loop || i.op == ir::Opcode::Loop, sites)) return true;
-    }
-    return false;
-}
-
 // Whether fn stores one of the slots `names` (or passes it as an out argument).
 bool stores_any(const ir::Function& fn, std::initializer_list<const char*> names) {
     bool stores = false;
@@ -154,8 +142,7 @@ void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std
     const FrameLayout& ll = lp.program.layout;
     const int32_t lane = layout_.lane_bytes();
     Label done = ops_.new_label();
-    int sites = 0;
-    if (!lights_may_rerun(fn_.body, false, sites)) {
+    if (!lights_may_rerun(fn_)) {
         ops_.branch_if_none(region, done);
     } else {
         Mask covered = ops_.load_mask(lp.cache_lanes);
