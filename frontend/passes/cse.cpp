@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <unordered_map>
 
 namespace sljit::passes {
 
@@ -24,6 +25,9 @@ public:
         size_t places = 16;
         while (places < 2 * n) places *= 2;
         visible_.assign(places, Visible{});
+        Writes unused;
+        for (const Slot& sl : fn.slots) find_writes(sl.init, unused);
+        find_writes(fn.body, unused);
     }
 
     bool run() {
@@ -90,10 +94,41 @@ private:
                 if (a.out) invalidate(a.slot);
             return;
         }
-        written_.assign(fn_.slots.size(), false);
-        mark_written(fn_, i, written_);
-        for (size_t s = 0; s < written_.size(); ++s)
-            if (written_[s]) invalidate(static_cast<SlotId>(s));
+        auto w = writes_.find(&i);
+        if (w == writes_.end()) return; // not a construct of this function: cannot happen
+        for (SlotId s : w->second.slots) invalidate(s);
+        if (!w->second.globals) return;
+        for (size_t s = 0; s < fn_.slots.size(); ++s)
+            if (fn_.slots[s].kind == SlotKind::Global) invalidate(static_cast<SlotId>(s));
+    }
+
+    // What every construct may write (as mark_written says), found bottom-up in one walk:
+    // asking mark_written at each construct would rewalk nested code once per level.
+    struct Writes {
+        std::vector<SlotId> slots;
+        bool globals = false; // a lighting region sets L, Cl, Ol and runs lights: every global
+    };
+    // Adds the writes of r to `outer` and records those of each construct in r.
+    void find_writes(const Region& r, Writes& outer) {
+        auto add = [&](Writes& w, SlotId s) {
+            if (s < fn_.slots.size()) w.slots.push_back(s);
+        };
+        for (const Inst& i : r.insts) {
+            if (i.regions.empty()) {
+                if (i.op == Opcode::Store || i.op == Opcode::StoreElem) add(outer, i.slot);
+                for (const SlotArg& a : i.slot_args)
+                    if (a.out) add(outer, a.slot);
+                continue;
+            }
+            Writes w;
+            w.globals = is_lighting(i.op);
+            for (const Region& sub : i.regions) find_writes(sub, w);
+            std::sort(w.slots.begin(), w.slots.end());
+            w.slots.erase(std::unique(w.slots.begin(), w.slots.end()), w.slots.end());
+            outer.slots.insert(outer.slots.end(), w.slots.begin(), w.slots.end());
+            outer.globals = outer.globals || w.globals;
+            writes_.emplace(&i, std::move(w));
+        }
     }
 
     void merge(Inst& i, ValueId with) {
@@ -190,7 +225,7 @@ private:
     std::vector<Loads> loads_;
     std::vector<std::pair<SlotId, Available>> load_log_; // every add_load, to undo them
     size_t live_loads_ = 0; // entries in loads_: with none, no write can matter
-    std::vector<bool> written_; // invalidate_written's scratch, kept to avoid reallocating
+    std::unordered_map<const Inst*, Writes> writes_; // by construct (they do not move)
     bool changed_ = false;
 };
 
