@@ -4,6 +4,7 @@
 #pragma once
 
 #include "frontend/ir/ir.h"
+#include "jit/common/once_values.h"
 
 #include <cstdint>
 #include <string>
@@ -23,16 +24,6 @@ struct SlotStorage {
     uint32_t bytes = 0;
 };
 
-// A body value that the once-per-batch function (the parameter initializers' one) may
-// compute: uniform, from constants, parameters, uniform globals the shader never writes and
-// other such values, without side effects. How each part of the code gets it:
-struct OnceValue {
-    bool batch = false; // the once-per-batch function computes it (for `copy` or another such value)
-    bool block = true;  // the block code needs it: loads its copy, or computes it (-1: a load of
-                        // a parameter or global, or a move of registers, as cheap as a copy)
-    int32_t copy = -1;  // where the once-per-batch function leaves it (W lanes per component)
-};
-
 struct FrameLayout {
     int width = 0;
     std::vector<SlotStorage> slots; // by slot id
@@ -50,11 +41,6 @@ struct FrameLayout {
 
     int32_t lane_bytes() const { return width * 4; }
 };
-
-// Whether the parameter initializers can run once per batch: every parameter is uniform,
-// no initializer has a side effect or a per-lane call, and the body stores no parameter.
-// The values computed once per batch need it too.
-bool initializers_run_once(const ir::Function& fn);
 
 // Lays out the slots of `fn` for W lanes, the copies of the values it computes once per
 // batch (when its initializers run once), with scratch for its largest call (at least
