@@ -83,12 +83,13 @@ jit::Ptr X86Ops::remember(const OpKey& key, jit::Ptr p) {
 
 Mem X86Ops::frame(int32_t offset) const { return ptr(frame_, offset); }
 
-// vpcmpeqd has no zmm destination (AVX-512 compares write k registers): ternary logic
-// with table 0xff sets every bit instead. A fresh register each time, never shared: its
-// users overwrite it (Abs shifts it, AVX2's gather clears its mask).
+// vpcmpeqd has no zmm destination (AVX-512 compares write k registers): an all-set k
+// register widened instead (vpternlogd v, v, v, 0xff would read v as far as asmjit's
+// allocator knows, so a fresh v got a stack slot). A fresh register each time, never
+// shared: AVX2's gather clears its mask.
 X86Ops::Vec X86Ops::all_ones() {
     Vec v = new_vec();
-    if (avx512_) cc_.vpternlogd(v, v, v, imm(0xff));
+    if (avx512_) cc_.vpmovm2d(v, k_all());
     else cc_.vpcmpeqd(v, v, v);
     return v;
 }

@@ -3,6 +3,7 @@
 #include "jit/x86/x86_ops.h"
 
 #include <algorithm>
+#include <bit>
 
 namespace sljit::x86 {
 
@@ -49,12 +50,9 @@ jit::Vec X86Ops::unary(jit::UnaryOp op, jit::Vec a) {
     Vec d = new_vec();
     switch (op) {
     case jit::UnaryOp::Neg: cc_.vxorps(d, vec(a), vec(broadcast(-0.0f))); break;
-    case jit::UnaryOp::Abs: {
-        Vec m = all_ones();
-        cc_.vpsrld(m, m, 1); // 0x7fffffff
-        cc_.vandps(d, vec(a), m);
-        break;
-    }
+    // A constant, shared within straight-line code; AVX-512's all-ones idiom (vpternlogd)
+    // would read its fresh destination as far as asmjit's allocator knows: a stack slot.
+    case jit::UnaryOp::Abs: cc_.vandps(d, vec(a), vec(broadcast(std::bit_cast<float>(0x7fffffffu)))); break;
     case jit::UnaryOp::Sqrt: cc_.vsqrtps(d, vec(a)); break;
     // Rounding control 1 floor, 2 ceil, 3 trunc, 0 nearest even; 8 suppresses inexact.
     case jit::UnaryOp::Floor:
