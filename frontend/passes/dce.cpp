@@ -80,15 +80,25 @@ private:
         return changed || removed;
     }
 
-    // Uses of every value, and reads of every slot (loads and by-reference arguments).
+    // Uses of every value, reads of every slot (loads and by-reference arguments), and the
+    // instructions naming each slot: one walk, then unuse() keeps them exact.
     void count() {
-        uses_ = count_uses(fn_);
+        uses_.assign(fn_.next_value, 0);
         reads_.assign(fn_.slots.size(), 0);
-        walk(fn_, [&](const Inst& i) {
-            for_each_read(i, [&](SlotId s) {
-                if (s < reads_.size()) ++reads_[s];
-            });
-        });
+        names_.assign(fn_.slots.size(), 0);
+        walk(fn_, [&](const Inst& i) { note(i, true); });
+    }
+
+    // Counts what i names (add) or takes it off the counts.
+    void note(const Inst& i, bool add) {
+        auto bump = [add](std::vector<uint32_t>& counts, uint32_t k) {
+            if (k < counts.size()) counts[k] = add ? counts[k] + 1 : counts[k] - 1;
+        };
+        for (ValueId v : i.ops) bump(uses_, v);
+        bump(uses_, i.mask);
+        for_each_read(i, [&](SlotId s) { bump(reads_, s); });
+        bump(names_, i.slot);
+        for (const SlotArg& a : i.slot_args) bump(names_, a.slot);
     }
 
     template <class F> static void for_each_read(const Inst& i, F&& f) {
@@ -97,22 +107,21 @@ private:
             if (!a.out) f(a.slot);
     }
 
+    // Takes a removed instruction's uses, reads and names off the counts; a value or slot
+    // left with none whose definition or store this sweep already passed needs another.
     void unuse(const Inst& i) {
         walk_one(i, [&](const Inst& x) {
-            for (ValueId v : x.ops) drop_use(v);
-            drop_use(x.mask);
-            for_each_read(x, [&](SlotId s) { drop_read(s); });
+            note(x, false);
+            for (ValueId v : x.ops) check_unused(v);
+            check_unused(x.mask);
+            for_each_read(x, [&](SlotId s) {
+                if (s < reads_.size() && reads_[s] == 0 && store_kept_[s]) again_ = true;
+            });
         });
     }
 
-    void drop_use(ValueId v) {
-        if (v >= uses_.size() || !uses_[v]) return;
-        if (--uses_[v] == 0 && v < swept_.size() && swept_[v]) again_ = true;
-    }
-
-    void drop_read(SlotId s) {
-        if (s >= reads_.size() || !reads_[s]) return;
-        if (--reads_[s] == 0 && store_kept_[s]) again_ = true;
+    void check_unused(ValueId v) {
+        if (v < uses_.size() && uses_[v] == 0 && v < swept_.size() && swept_[v]) again_ = true;
     }
 
     template <class F> static void walk_one(const Inst& i, F&& f) {
@@ -135,16 +144,10 @@ private:
     }
 
     void drop_unused_slots() {
-        std::vector<bool> named(fn_.slots.size(), false);
-        walk(fn_, [&](const Inst& i) {
-            if (i.slot < named.size()) named[i.slot] = true;
-            for (const SlotArg& a : i.slot_args)
-                if (a.slot < named.size()) named[a.slot] = true;
-        });
         std::vector<SlotId> map(fn_.slots.size(), kNoSlot);
         SlotId next = 0;
         for (size_t s = 0; s < fn_.slots.size(); ++s) {
-            if (is_local(fn_, static_cast<SlotId>(s)) && !named[s]) continue;
+            if (is_local(fn_, static_cast<SlotId>(s)) && names_[s] == 0) continue;
             map[s] = next++;
         }
         if (next == fn_.slots.size()) return; // nothing to drop: the ids stay
@@ -164,6 +167,7 @@ private:
     Function& fn_;
     std::vector<uint32_t> uses_;  // by value id
     std::vector<uint32_t> reads_; // by slot id
+    std::vector<uint32_t> names_; // by slot id: instructions naming the slot
     std::vector<char> gone_;  // region()'s marks: dead instructions, innermost region last
     std::vector<char> swept_; // values whose definition this sweep has passed (and kept)
     std::vector<char> store_kept_; // slots a store this sweep has passed (and kept) writes
