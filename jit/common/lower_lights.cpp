@@ -13,8 +13,8 @@
 #include "jit/common/light_runtime.h"
 #include "jit/common/synthetic_builtins.h"
 
-#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace sljit::jit {
 
