@@ -37,9 +37,18 @@ void X86Ops::end_function() {
     cc_.endFunc();
 }
 
+// Named: asmjit formats a generic name ("%17") for each unnamed register with snprintf,
+// a tenth of the time the emitter spent creating registers.
 X86Ops::Vec X86Ops::new_vec() {
-    if (avx512_) return cc_.newZmmPs();
-    return cc_.newYmmPs();
+    Vec v;
+    cc_._newReg(&v, avx512_ ? TypeId::kFloat32x16 : TypeId::kFloat32x8, "v");
+    return v;
+}
+
+X86Ops::KReg X86Ops::new_k() {
+    KReg k;
+    cc_._newReg(&k, TypeId::kMask16, "k");
+    return k;
 }
 
 jit::Vec X86Ops::add(Vec v) {
@@ -96,7 +105,7 @@ X86Ops::Vec X86Ops::all_ones() {
 
 // Fresh each time too: a gather or scatter clears its mask register.
 X86Ops::KReg X86Ops::k_all() {
-    KReg k = cc_.newKw();
+    KReg k = new_k();
     cc_.kxnorw(k, k, k);
     return k;
 }
@@ -170,7 +179,7 @@ jit::Mask X86Ops::load_mask(int32_t offset) {
     cc_.vmovups(v, frame(offset));
     jit::Mask loaded;
     if (avx512_) {
-        KReg k = cc_.newKw();
+        KReg k = new_k();
         cc_.vpmovd2m(k, v);
         loaded = add_kmask(k);
     } else {

@@ -96,6 +96,7 @@ private:
     static constexpr uint32_t kReuseWindow = 32;
 
     Vec new_vec();
+    KReg new_k();
     jit::Vec add(Vec v);
     jit::Mask add_vmask(Vec v); // AVX2: a ymm of 0 / ~0 lanes
     jit::Mask add_kmask(KReg k); // AVX-512

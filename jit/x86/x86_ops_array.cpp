@@ -48,7 +48,7 @@ jit::Vec X86Ops::gather(int32_t base, jit::Vec offsets) {
 
 void X86Ops::scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) {
     if (avx512_) {
-        KReg k = cc_.newKw();
+        KReg k = new_k();
         if (m.valid()) cc_.kmovw(k, kmask(m));
         else cc_.kxnorw(k, k, k);
         cc_.k(k).vscatterdps(ptr(frame_, vec(offsets), 0, base), vec(v));

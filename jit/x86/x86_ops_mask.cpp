@@ -13,7 +13,7 @@ jit::Mask X86Ops::mask_const(bool value) {
     const OpKey key{op_code(Family::MaskConst), value};
     if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
-        KReg k = cc_.newKw();
+        KReg k = new_k();
         if (value) cc_.kxnorw(k, k, k);
         else cc_.kxorw(k, k, k);
         return remember(key, add_kmask(k));
@@ -31,7 +31,7 @@ jit::Mask X86Ops::mask_binary(jit::MaskOp op, jit::Mask a, jit::Mask b) {
                     symmetric ? std::max(a.id, b.id) : b.id};
     if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
-        KReg k = cc_.newKw();
+        KReg k = new_k();
         switch (op) {
         case jit::MaskOp::And: cc_.kandw(k, kmask(a), kmask(b)); break;
         case jit::MaskOp::AndNot: cc_.kandnw(k, kmask(b), kmask(a)); break; // ~b & a
@@ -54,7 +54,7 @@ jit::Mask X86Ops::mask_not(jit::Mask a) {
     const OpKey key{op_code(Family::MaskNot), a.id};
     if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
-        KReg k = cc_.newKw();
+        KReg k = new_k();
         cc_.knotw(k, kmask(a));
         return remember(key, add_kmask(k));
     }
@@ -67,7 +67,7 @@ jit::Mask X86Ops::mask_select(jit::Mask c, jit::Mask a, jit::Mask b) {
     const OpKey key{op_code(Family::MaskSelect), c.id, a.id, b.id};
     if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
-        KReg t = cc_.newKw(), e = cc_.newKw(), k = cc_.newKw();
+        KReg t = new_k(), e = new_k(), k = new_k();
         cc_.kandw(t, kmask(c), kmask(a));
         cc_.kandnw(e, kmask(c), kmask(b)); // ~c & b
         cc_.korw(k, t, e);
@@ -93,7 +93,7 @@ jit::Mask X86Ops::mask_from_flag(CondCode cond) {
     cc_.mov(one, -1);
     cc_.cmov(cond, g, one);
     if (avx512_) {
-        KReg k = cc_.newKw();
+        KReg k = new_k();
         cc_.kmovw(k, g);
         return add_kmask(k);
     }

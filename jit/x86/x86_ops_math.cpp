@@ -85,7 +85,7 @@ jit::Mask X86Ops::compare(jit::CmpOp op, jit::Vec a, jit::Vec b) {
                     symmetric ? std::max(a.id, b.id) : b.id};
     if (auto hit = vn_.find(key)) return jit::Mask{*hit};
     if (avx512_) {
-        KReg k = cc_.newKw();
+        KReg k = new_k();
         cc_.vcmpps(k, vec(a), vec(b), imm(predicate(op)));
         return remember(key, add_kmask(k));
     }
