@@ -75,13 +75,32 @@ bool Parser::at_type_keyword(size_t ahead) const {
     }
 }
 
+namespace {
+
+// A keyword spelled as a word (`light`, `surface`, `illuminance`), not an operator.
+bool is_keyword_word(TokenKind kind) {
+    if (kind == TokenKind::Identifier) return false;
+    std::string word = token_kind_name(kind);
+    return !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+        return std::isalpha(static_cast<unsigned char>(c));
+    });
+}
+
+} // namespace
+
 bool Parser::at_decl_start() const {
     switch (peek().kind) {
     case TokenKind::KwUniform: case TokenKind::KwVarying: case TokenKind::KwOutput:
     case TokenKind::KwExtern:
         return true;
     default:
-        return at_type_keyword() && peek(1).kind == TokenKind::Identifier;
+        if (!at_type_keyword()) return false;
+        if (peek(1).kind == TokenKind::Identifier) return true;
+        // `float surface = 1;`: a declaration whose name is a keyword, reported as such.
+        TokenKind after = peek(2).kind;
+        return is_keyword_word(peek(1).kind) &&
+               (after == TokenKind::Assign || after == TokenKind::Semicolon ||
+                after == TokenKind::Comma);
     }
 }
 
@@ -163,13 +182,11 @@ void Parser::parse_declarators(const TypeSpec& spec, bool is_param, std::vector<
         d.is_output = spec.is_output;
         d.is_extern = spec.is_extern;
         if (!at(TokenKind::Identifier)) {
-            // `color light = …`: old shaders meet the shader-kind words this way.
-            std::string word = token_kind_name(peek().kind);
-            bool keyword = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
-                return std::isalpha(static_cast<unsigned char>(c));
-            });
-            error_here(keyword ? "\"" + word + "\" is a keyword and cannot name a variable"
-                               : "expected a name before " + describe(peek()));
+            // `color light = …`: the shader-kind and statement words are reserved.
+            error_here(is_keyword_word(peek().kind)
+                           ? "\"" + std::string(token_kind_name(peek().kind)) +
+                                 "\" is a keyword and cannot name a variable"
+                           : "expected a name before " + describe(peek()));
             return;
         }
         d.name = peek().text;
