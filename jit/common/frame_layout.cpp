@@ -9,8 +9,6 @@ namespace sljit::jit {
 
 namespace {
 
-constexpr uint64_t kMaxFrameBytes = uint64_t(1) << 28; // 256 MiB per block
-
 // Bytes one value of this kind takes in scratch (a string pointer fits in one vector).
 uint64_t value_bytes(ir::Kind k, int width) {
     return uint64_t(ir::component_count(k)) * uint64_t(width) * 4;

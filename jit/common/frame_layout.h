@@ -24,6 +24,9 @@ struct SlotStorage {
     uint32_t bytes = 0;
 };
 
+// The largest frame a block may take (the slots of huge arrays): 256 MiB.
+constexpr uint64_t kMaxFrameBytes = uint64_t(1) << 28;
+
 struct FrameLayout {
     int width = 0;
     std::vector<SlotStorage> slots; // by slot id

@@ -12,10 +12,6 @@ namespace {
 
 using ir::Kind;
 
-constexpr uint64_t kMaxFrameBytes = uint64_t(1) << 28; // as frame_layout.cpp
-
-uint64_t align64(uint64_t x) { return (x + 63) & ~uint64_t(63); }
-
 bool numeric(Kind k) { return k == Kind::F32 || k == Kind::V3 || k == Kind::M44; }
 
 // What a light never takes from its caller (jit/interp/group_runner.cpp light_sets_itself):
