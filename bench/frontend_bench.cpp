@@ -23,45 +23,41 @@ std::string read(const std::string& path) {
 
 enum class Stage { Check, Lower, Optimize }; // how far a compile goes
 
-void compile(benchmark::State& state, const std::string& path, Stage stage) {
+// Compiles `path` once per benchmark iteration with `opts`; false when it cannot be read or
+// does not compile (the benchmark is then skipped with the reason).
+bool compile_repeatedly(benchmark::State& state, const std::string& path, sljit::CompileOptions opts) {
     std::string text = read(path);
     if (text.empty()) {
         state.SkipWithError(("cannot read " + path).c_str());
-        return;
+        return false;
     }
-    sljit::CompileOptions opts;
-    opts.lower = stage != Stage::Check;
-    opts.optimize = stage == Stage::Optimize;
     opts.verify = false;
-    size_t dir = path.find_last_of('/');
-    opts.preprocess.include_dirs.push_back(path.substr(0, dir));
+    opts.preprocess.include_dirs.push_back(path.substr(0, path.find_last_of('/')));
     for (auto _ : state) {
         auto c = sljit::compile_source(path, text, opts);
         if (!c->ok()) {
             state.SkipWithError("the benchmark shader does not compile");
-            return;
+            return false;
         }
         benchmark::DoNotOptimize(c->module.functions.data());
     }
+    return true;
+}
+
+void compile(benchmark::State& state, const std::string& path, Stage stage) {
+    sljit::CompileOptions opts;
+    opts.lower = stage != Stage::Check;
+    opts.optimize = stage == Stage::Optimize;
+    compile_repeatedly(state, path, opts);
 }
 
 // The whole way, with the time of each IR pass as a counter (µs per compile; the second
 // dce is "dce.2").
 void compile_timing_passes(benchmark::State& state, const std::string& path) {
-    std::string text = read(path);
     sljit::CompileOptions opts;
-    opts.verify = false;
-    opts.preprocess.include_dirs.push_back(path.substr(0, path.find_last_of('/')));
     std::vector<sljit::passes::PassTime> times;
     opts.pass_times = &times;
-    for (auto _ : state) {
-        auto c = sljit::compile_source(path, text, opts);
-        if (!c->ok()) {
-            state.SkipWithError("the benchmark shader does not compile");
-            return;
-        }
-        benchmark::DoNotOptimize(c->module.functions.data());
-    }
+    if (!compile_repeatedly(state, path, opts)) return;
     std::map<std::string, int> seen;
     for (const sljit::passes::PassTime& t : times) {
         int n = ++seen[t.pass];
