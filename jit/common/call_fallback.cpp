@@ -8,6 +8,8 @@
 #include "jit/common/run_state.h"
 #include "jit/interp/group_hooks.h"
 
+#include <algorithm>
+#include <array>
 #include <cstring>
 #include <exception>
 
@@ -65,6 +67,12 @@ bool skip_uniform_print(RunState& st, uint32_t site) {
     return false;
 }
 
+// The blocks repeat what the interpreter warns once per run: keep each warning once.
+void keep_warnings(RunState& st, std::vector<std::string>& warnings) {
+    for (std::string& w : warnings)
+        if (st.warned.insert(w).second) st.warnings.push_back(std::move(w));
+}
+
 void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
     const ShaderProgram& p = *st.program;
     const CallSite& site = p.sites[site_index];
@@ -117,9 +125,7 @@ void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
         c.counts = &counts;
     }
     site.fn(c);
-    // The blocks repeat what the interpreter warns once per run: keep each warning once.
-    for (std::string& w : warnings)
-        if (st.warned.insert(w).second) st.warnings.push_back(std::move(w));
+    keep_warnings(st, warnings);
     if (site.random_site >= 0) {
         std::vector<uint32_t>& all = st.random_counts[size_t(site.random_site)];
         for (uint32_t i = 0; i < st.block_count; ++i) all[st.block_start + i] = counts[i];
@@ -141,17 +147,58 @@ void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
     }
 }
 
-} // namespace
+// The uniform matrix the site's built-in gives with the run's options and no arguments.
+std::array<float, 16> run_matrix(RunState& st, const CallSite& site) {
+    interp::CallCtx<float> c;
+    c.options = &st.call_options;
+    std::vector<std::string> warnings;
+    c.warnings = &warnings;
+    c.fn = &st.program->fn;
+    Value<float> result;
+    result.init(ir::Kind::M44, false, 1);
+    c.result = &result;
+    site.fn(c);
+    keep_warnings(st, warnings);
+    const ref::Mat4<float> m = result.m44(0);
+    std::array<float, 16> elems;
+    for (int k = 0; k < 16; ++k) elems[size_t(k)] = m.m[k / 4][k % 4];
+    return elems;
+}
 
-void call_fallback(uint8_t* frame, void* state, uint32_t site) {
-    RunState& st = *static_cast<RunState*>(state);
+void write_run_matrix(uint8_t* frame, RunState& st, uint32_t site_index) {
+    const ShaderProgram& p = *st.program;
+    if (st.run_matrices.size() < p.sites.size()) st.run_matrices.resize(p.sites.size());
+    std::optional<std::array<float, 16>>& m = st.run_matrices[site_index];
+    if (!m) m = run_matrix(st, p.sites[site_index]);
+    const size_t width = size_t(p.layout.width);
+    float lanes[16];
+    uint8_t* at = frame + p.sites[site_index].result_offset;
+    for (float e : *m) {
+        std::fill_n(lanes, width, e);
+        std::memcpy(at, lanes, width * 4);
+        at += width * 4;
+    }
+}
+
+// Nothing may unwind through generated code: an exception becomes the run's error.
+template <typename F> void guarded(uint8_t* frame, RunState& st, uint32_t site, F run) {
     try {
-        run_call(frame, st, site);
+        run(frame, st, site);
     } catch (const std::exception& e) {
         st.errors.push_back("@" + st.program->fn.name + ": " + st.program->sites[site].callee + ": " + e.what());
     } catch (...) {
         st.errors.push_back("@" + st.program->fn.name + ": " + st.program->sites[site].callee + " failed");
     }
+}
+
+} // namespace
+
+void broadcast_run_matrix(uint8_t* frame, void* state, uint32_t site) {
+    guarded(frame, *static_cast<RunState*>(state), site, write_run_matrix);
+}
+
+void call_fallback(uint8_t* frame, void* state, uint32_t site) {
+    guarded(frame, *static_cast<RunState*>(state), site, run_call);
 }
 
 void loop_limit_reached(uint8_t*, void* state, uint32_t) {

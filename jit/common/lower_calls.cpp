@@ -7,6 +7,7 @@
 
 #include "jit/common/call_fallback.h"
 
+#include "jit/interp/spaces.h"
 #include "runtime/ref/spline.h"
 
 #include <algorithm>
@@ -47,6 +48,41 @@ bool sleef_kernel(const std::string& callee) {
     return false;
 }
 
+// A transform to a named space: `transform.p.sp` (to, x) or `.ssp` (from, to, x), and the
+// vtransform and ntransform forms; the kernel is the matrix form's, `transform.p.mp`.
+struct SpaceForm {
+    int spaces = 0;     // 1 or 2 string operands before the triple
+    std::string kernel; // the matrix form's callee
+};
+
+std::optional<SpaceForm> space_form(const std::string& callee) {
+    // family.R.ARGS: R one letter, ARGS "s" or "ss" then the triple's letter.
+    const size_t dot = callee.find('.');
+    if (dot == std::string::npos || callee.size() < dot + 5 || callee[dot + 2] != '.') return std::nullopt;
+    const std::string family = callee.substr(0, dot);
+    if (family != "transform" && family != "vtransform" && family != "ntransform") return std::nullopt;
+    const std::string args = callee.substr(dot + 3);
+    SpaceForm form;
+    if (args.size() == 2 && args[0] == 's') form.spaces = 1;
+    else if (args.size() == 3 && args[0] == 's' && args[1] == 's') form.spaces = 2;
+    else return std::nullopt;
+    form.kernel = callee.substr(0, dot + 3) + "m" + args.back();
+    if (!bit_exact_kernel(form.kernel)) return std::nullopt;
+    return form;
+}
+
+// The site's built-in: the interpreter's matrix of the named space(s), so the bits and the
+// warnings are its own.
+interp::BuiltinFn<float> space_matrix(const SpaceForm& form, const std::string& first, const std::string& second) {
+    if (form.spaces == 1)
+        return [to = first](interp::CallCtx<float>& c) {
+            c.result->set_m44(0, interp::current_to_space<float>(*c.options, to, c.warnings));
+        };
+    return [from = first, to = second](interp::CallCtx<float>& c) {
+        c.result->set_m44(0, interp::space_to_space<float>(*c.options, from, to, c.warnings));
+    };
+}
+
 } // namespace
 
 bool Lowering::lower_kernel_call(const ir::Inst& inst) {
@@ -71,6 +107,37 @@ bool Lowering::lower_kernel_call(const ir::Inst& inst) {
         at += ir::component_count(regs(v).kind) * layout_.lane_bytes();
     }
     ops_.call_kernel(kernel, layout_.scratch, out);
+    reload_result(inst, out);
+    return true;
+}
+
+bool Lowering::lower_space_transform(const ir::Inst& inst) {
+    if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || inst.mask != ir::kNoValue || !inst.has_result() ||
+        !rt::target_supported(kernel_target_))
+        return false;
+    const std::optional<SpaceForm> form = space_form(inst.name);
+    if (!form || inst.ops.size() != size_t(form->spaces) + 1) return false;
+    for (int k = 0; k < form->spaces; ++k)
+        if (!regs(inst.ops[size_t(k)]).is_const || !regs(inst.ops[size_t(k)]).const_string) return false;
+    const ir::ValueId x = inst.ops.back();
+    if (regs(x).kind != Kind::V3) return false;
+    rt::Kernel kernel = rt::find_kernel(kernel_target_, form->kernel, rt::Precision::Exact);
+    if (!kernel) return false;
+    // The kernel's block: the matrix (16 components), then the triple; the result after it.
+    const int32_t lane = layout_.lane_bytes();
+    const int32_t matrix = layout_.scratch, triple = matrix + 16 * lane;
+    const int32_t out = (triple + 3 * lane + 63) & ~63;
+    if (uint32_t(out + 3 * lane - layout_.scratch) > layout_.scratch_bytes) return false;
+    spill_value(x, regs(x).type, triple);
+    CallSite site;
+    site.callee = inst.name;
+    site.fn = space_matrix(*form, *regs(inst.ops[0]).const_string,
+                           form->spaces == 2 ? *regs(inst.ops[1]).const_string : std::string());
+    site.result = ir::uniform(Kind::M44);
+    site.result_offset = matrix;
+    program_.sites.push_back(std::move(site));
+    ops_.call_helper(&broadcast_run_matrix, uint32_t(program_.sites.size() - 1));
+    ops_.call_kernel(kernel, matrix, out);
     reload_result(inst, out);
     return true;
 }
@@ -114,8 +181,8 @@ bool Lowering::lower_spline_kernel(const ir::Inst& inst) {
 }
 
 void Lowering::lower_call(const ir::Inst& inst) {
-    if (lower_inline_builtin(inst) || lower_kernel_call(inst) || lower_spline_kernel(inst) ||
-        lower_filterstep_kernel(inst))
+    if (lower_inline_builtin(inst) || lower_kernel_call(inst) || lower_space_transform(inst) ||
+        lower_spline_kernel(inst) || lower_filterstep_kernel(inst))
         return;
     const auto& table = interp::builtin_table<float>();
     auto it = table.find(inst.name);

@@ -115,6 +115,9 @@ private:
     void reload_result(const ir::Inst& inst, int32_t offset);
     // A pure call with a runtime kernel (runtime/simd/kernels.h): true when emitted.
     bool lower_kernel_call(const ir::Inst& inst);
+    // transform/vtransform/ntransform to a space, or from one to another, named by
+    // constants: the matrix once per run (broadcast_run_matrix), then the matrix form's kernel.
+    bool lower_space_transform(const ir::Inst& inst);
     // spline with knots as arguments and a basis known now: the runtime's spline kernel.
     bool lower_spline_kernel(const ir::Inst& inst);
     // filterstep(edge, s1, s2, ["filter", name,] ["width", w]) with constant parameter names

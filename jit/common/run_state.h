@@ -1,13 +1,16 @@
 // The state one run() shares with the generated code and the C++ helpers it calls: run
-// options, the block being shaded, random() counters, strings made at run time, errors.
+// options, the block being shaded, random() counters, strings made at run time, matrices
+// computed once per run, errors.
 #pragma once
 
 #include "jit/common/program.h"
 #include "jit/interp/group_hooks.h"
 #include "jit/interp/interpreter.h"
 
+#include <array>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -26,6 +29,8 @@ struct RunState {
     std::vector<uint32_t> prints_total, prints_block;  // uniform printf runs, per call site
     std::deque<std::string> arena;                     // string results (stable addresses)
     std::vector<interp::Value<float>> slot_values;     // globals, for CallCtx::global
+    // [call site]: the matrices of broadcast_run_matrix, each computed at its first call.
+    std::vector<std::optional<std::array<float, 16>>> run_matrices;
     std::vector<std::string> errors;
     std::vector<std::string> warnings;       // each distinct warning once, in first order
     std::unordered_set<std::string> warned;  // what `warnings` holds

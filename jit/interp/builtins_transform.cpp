@@ -1,24 +1,52 @@
 // Space transforms: transform/vtransform/ntransform in every form and `matrix "space"`, with
 // the named spaces of RunOptions::spaces (each a matrix from that space to "current").
 #include "jit/interp/builtins.h"
+#include "jit/interp/spaces.h"
 
 #include "runtime/ref/transform.h"
 
 namespace sljit::interp {
 
-namespace {
-
-// The matrix from `space` to current. "current" and "camera" are the identity unless
-// RunOptions names them; an unknown space warns and is the identity.
-template <typename T> ref::Mat4<T> to_current(const CallCtx<T>& c, const std::string& space) {
-    auto it = c.options->spaces.find(space);
-    if (it != c.options->spaces.end()) {
+template <typename T>
+ref::Mat4<T> space_to_current(const RunOptions& options, const std::string& space, std::vector<std::string>* warnings) {
+    auto it = options.spaces.find(space);
+    if (it != options.spaces.end()) {
         ref::Mat4<T> m;
         for (int k = 0; k < 16; ++k) m.m[k / 4][k % 4] = T(it->second[k]);
         return m;
     }
-    if (space != "current" && space != "camera") c.warn("unknown coordinate system \"" + space + "\"");
+    if (space != "current" && space != "camera" && warnings)
+        warnings->push_back("unknown coordinate system \"" + space + "\"");
     return ref::identity_matrix<T>();
+}
+
+template <typename T>
+ref::Mat4<T> current_to_space(const RunOptions& options, const std::string& to, std::vector<std::string>* warnings) {
+    return ref::inverse(space_to_current<T>(options, to, warnings));
+}
+
+template <typename T>
+ref::Mat4<T> space_to_space(const RunOptions& options, const std::string& from, const std::string& to,
+                            std::vector<std::string>* warnings) {
+    // Both looked up first, in argument order, so warnings come in that order.
+    ref::Mat4<T> from_current = space_to_current<T>(options, from, warnings);
+    return ref::multiply(from_current, ref::inverse(space_to_current<T>(options, to, warnings)));
+}
+
+template ref::Mat4<float> space_to_current(const RunOptions&, const std::string&, std::vector<std::string>*);
+template ref::Mat4<float> current_to_space(const RunOptions&, const std::string&, std::vector<std::string>*);
+template ref::Mat4<float> space_to_space(const RunOptions&, const std::string&, const std::string&,
+                                      std::vector<std::string>*);
+template ref::Mat4<double> space_to_current(const RunOptions&, const std::string&, std::vector<std::string>*);
+template ref::Mat4<double> current_to_space(const RunOptions&, const std::string&, std::vector<std::string>*);
+template ref::Mat4<double> space_to_space(const RunOptions&, const std::string&, const std::string&,
+                                      std::vector<std::string>*);
+
+namespace {
+
+// The named spaces' warnings go where the call's go.
+template <typename T> ref::Mat4<T> to_current(const CallCtx<T>& c, const std::string& space) {
+    return space_to_current<T>(*c.options, space, c.warnings);
 }
 
 enum class How { Point, Vector, Normal };
@@ -36,11 +64,11 @@ template <typename T> ref::Vec3<T> apply(How how, const ref::Mat4<T>& m, const r
 template <typename T> void add_forms(BuiltinTable<T>& t, const std::string& fn, char k, How how) {
     std::string r(1, k);
     t[fn + "." + r + ".s" + r] = [how](CallCtx<T>& c) {
-        ref::Mat4<T> m = ref::inverse(to_current(c, c.s(0)));
+        ref::Mat4<T> m = current_to_space<T>(*c.options, c.s(0), c.warnings);
         for (uint32_t i = 0; i < c.width(); ++i) c.result->set3(i, apply(how, m, c.v(1, i)));
     };
     t[fn + "." + r + ".ss" + r] = [how](CallCtx<T>& c) {
-        ref::Mat4<T> m = ref::multiply(to_current(c, c.s(0)), ref::inverse(to_current(c, c.s(1))));
+        ref::Mat4<T> m = space_to_space<T>(*c.options, c.s(0), c.s(1), c.warnings);
         for (uint32_t i = 0; i < c.width(); ++i) c.result->set3(i, apply(how, m, c.v(2, i)));
     };
     t[fn + "." + r + ".m" + r] = [how](CallCtx<T>& c) {
