@@ -1,6 +1,7 @@
 // Built-in calls: inline when inline_builtins.cpp has the callee (filterstep too, but
 // Gaussian's); else a runtime/simd kernel (runtime/ABI.md) when one computes the reference's
-// bits; else through C++, the interpreter's own implementation run on the block's lanes
+// bits (transforms to constant named spaces too, their matrix computed once per run); else
+// through C++, the interpreter's own implementation run on the block's lanes
 // (call_fallback.cpp). Operands are spilled to the frame's scratch and the result reloaded
 // from it.
 #include "jit/common/lowering.h"
