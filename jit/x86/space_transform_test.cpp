@@ -38,6 +38,17 @@ surface pattern_start(float scale = 3) {
 }
 )";
 
+// A space named by a parameter is no constant without the link step: that call stays a
+// fallback, beside constant ones whose matrices the run caches by call site.
+const char* kParameterSpace = R"(
+surface parameter_space(string space = "shader") {
+    point a = transform(space, P);
+    point b = transform("object", P);
+    vector c = vtransform(space, "world", I);
+    Ci = color(xcomp(a) + xcomp(b), ycomp(a) + ycomp(c), zcomp(b) + zcomp(c));
+}
+)";
+
 const char* kUnknownSpace = R"(
 surface unknown_space() {
     point a = transform("nowhere", P);
@@ -153,6 +164,17 @@ TEST_P(SpaceTransform, EveryFormWithoutSpaces) {
     interp::RunOptions only_world;
     only_world.spaces["world"] = with_spaces().spaces["world"];
     expect_agreement(fn, GetParam(), only_world);
+}
+
+TEST_P(SpaceTransform, BesideASpaceNamedByAParameter) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    const ir::Function fn = compile_shader(kParameterSpace);
+    interp::RunOptions opts = with_spaces();
+    expect_agreement(fn, GetParam(), opts);
+    opts.params["space"] = "object";
+    expect_agreement(fn, GetParam(), opts);
+    opts.params["space"] = "nowhere";
+    expect_agreement(fn, GetParam(), opts);
 }
 
 TEST_P(SpaceTransform, UnknownSpaceWarnsAsTheInterpreter) {
