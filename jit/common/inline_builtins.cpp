@@ -7,6 +7,7 @@
 
 #include "runtime/ref/explog.h"
 #include "runtime/ref/filterstep.h"
+#include "runtime/ref/pow.h"
 #include "runtime/ref/trig.h"
 #include "runtime/ref/types.h"
 
@@ -23,7 +24,7 @@ bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.
 // A triple as three registers.
 using V3 = std::array<Vec, 3>;
 
-// Also the arithmetic runtime/ref/trig.h's and explog.h's algorithms run on (V, M, and the ops it names).
+// Also the arithmetic runtime/ref/trig.h's, explog.h's and pow.h's algorithms run on (V, M, and the ops it names).
 class InlineMath {
 public:
     using V = Vec;
@@ -240,6 +241,7 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
     if (name == "sqrt.f.f") return one(m.sqrt(f(0)));
     if (name == "exp.f.f") return one(ref::exp_of(m, f(0)));
     if (name == "log.f.f") return one(m.log(f(0)));
+    if (name == "pow.f.ff") return one(ref::pow_of(m, f(0), f(1)));
     if (name == "log.f.ff") { // ref::safe_log(x, base): safe_div(log x, log base), base 1 gives 0
         Vec den = m.log(f(1));
         return one(m.sel(ops_.compare(CmpOp::Eq, den, m.k(0)), m.k(0), m.div(m.log(f(0)), den)));

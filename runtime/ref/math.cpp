@@ -2,6 +2,7 @@
 #include "runtime/ref/math.h"
 
 #include "runtime/ref/explog.h"
+#include "runtime/ref/pow.h"
 
 #include <cmath>
 #include <type_traits>
@@ -25,7 +26,10 @@ template <typename T> T safe_inversesqrt(T x) {
 //   x == 0                     -> 0  (y > 0 is exact; y < 0 is a pole, given 0 like x/0)
 //   x < 0, y not an integer    -> 0  (the real result does not exist)
 //   otherwise                  -> std::pow(x, y)  (x < 0 with integer y keeps the sign rule)
+// Float is sljit's own pow (pow.h, the same rules), which the JIT reproduces bit for bit;
+// double keeps the library's, the accuracy reference.
 template <typename T> T safe_pow(T x, T y) {
+    if constexpr (std::is_same_v<T, float>) return pow_f(x, y);
     if (y == T(0)) return T(1);
     if (x == T(0)) return T(0);
     if (x < T(0) && std::floor(y) != y) return T(0);
