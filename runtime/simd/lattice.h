@@ -19,6 +19,24 @@ HWY_INLINE VU hash_step(VU h, VU coordinate) {
     return mix32(hn::Xor(h, coordinate));
 }
 
+// A hash chain with each mix32's last step, h ^= h >> 16, left open and done together with
+// the next step's xor of a coordinate: one three-way xor (vpternlogd on AVX-512) where the
+// closed form takes two xors. `open` values are mix32 without that last step.
+HWY_INLINE VU mix32_open(VU h) {
+    h = hn::Xor(h, hn::ShiftRight<16>(h));
+    h = h * splat_u32(0x85ebca6bu);
+    h = hn::Xor(h, hn::ShiftRight<13>(h));
+    return h * splat_u32(0xc2b2ae35u);
+}
+// mix32's last step: close_hash(mix32_open(h)) == mix32(h).
+HWY_INLINE VU close_hash(VU open) {
+    return hn::Xor(open, hn::ShiftRight<16>(open));
+}
+// hash_step(close_hash(open), coordinate), left open.
+HWY_INLINE VU hash_step_open(VU open, VU coordinate) {
+    return mix32_open(hn::Xor3(open, hn::ShiftRight<16>(open), coordinate));
+}
+
 // ref::unit_from_hash: (h >> 8)·2^-24, exact (24 bits convert exactly, the scale is a power
 // of two).
 HWY_INLINE VF unit_from_hash(VU h) {

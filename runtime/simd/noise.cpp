@@ -3,6 +3,7 @@
 // bit-exact. Compiled once per SIMD target.
 #include "runtime/ref/hash.h"
 #include "runtime/simd/families.h"
+#include "runtime/simd/gradient_tables.h"
 #include "runtime/simd/lattice.h"
 #include "runtime/simd/periodic_lattice.h"
 
@@ -127,10 +128,14 @@ template <int kBit> HWY_INLINE VF select_on_bit(VU h, VF yes, VF no) {
 #endif
 }
 
-// g·d for the corner hash h, the gradient sets of ref/noise.cpp in branch-free form. Products
+// g·d for the corner hash h: by table where the target permutes a whole set
+// (gradient_tables.h), else the gradient sets of ref/noise.cpp in branch-free form. Products
 // with ±1 and ±2 are exact and zero terms only change the sign of a zero sum, which the final
 // 0.5 + … removes, so the sums round exactly as the reference's table form does.
 template <int D> HWY_INLINE VF gradient_dot(VU h, const VF (&d)[D]) {
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
+    if constexpr (kTableGradients<D>) return table_gradient_dot<D>(h, d);
+#endif
     if constexpr (D == 1) {
         // g = (h >> 8)·2^-23 - 1, uniform on [-1, 1) (both steps exact).
         VF top = hn::ConvertTo(DF(), hn::BitCast(DI(), hn::ShiftRight<8>(h)));
@@ -204,20 +209,26 @@ HWY_INLINE void lerp_levels(const Corners<D>& c, VF (&value)[1 << D]) {
 }
 
 // One evaluation: the corner hashes share their prefixes (x-level hashes are computed once
-// per pair of corners), then the corner values are lerped along x, y, z, w.
+// per pair of corners), level by level so that each level's hashes are independent work for
+// the out-of-order core (the chain of multiplies is the kernel's latency), then the corner
+// values are lerped along x, y, z, w.
 // The loops below are over compile-time counts; they are unrolled so the corner arrays
 // live in registers (GCC keeps them in memory otherwise).
 template <int D, Precision P> HWY_INLINE VF gradient_noise(const Corners<D>& c, uint32_t seed) {
     constexpr int kCorners = 1 << D;
-    VU h[kCorners];
-    h[0] = splat_u32(seed);
+    VU h[kCorners]; // open (lattice.h hash_step_open) until the last level
+    h[1] = mix32_open(hn::Xor(splat_u32(seed), c.hi[0]));
+    h[0] = mix32_open(hn::Xor(splat_u32(seed), c.lo[0]));
 #pragma GCC unroll 4
-    for (int d = 0; d < D; ++d)
+    for (int d = 1; d < D; ++d)
 #pragma GCC unroll 8
         for (int k = (1 << d) - 1; k >= 0; --k) {
-            h[k | (1 << d)] = hash_step(h[k], c.hi[d]);
-            h[k] = hash_step(h[k], c.lo[d]);
+            h[k | (1 << d)] = hash_step_open(h[k], c.hi[d]);
+            h[k] = hash_step_open(h[k], c.lo[d]);
         }
+#pragma GCC unroll 16
+    for (int k = 0; k < kCorners; ++k)
+        h[k] = close_hash(h[k]);
     VF below[D], above[D];
 #pragma GCC unroll 4
     for (int d = 0; d < D; ++d) {
