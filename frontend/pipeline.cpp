@@ -56,10 +56,7 @@ std::unique_ptr<Compilation> compile_source(const std::string& name, std::string
     uint32_t file = c->sources.add(name, std::move(text));
 
     PreprocessResult pp = preprocess(file, c->sources, c->diags, options.preprocess);
-    LocationMap map = [&pp](uint32_t line, uint32_t column) {
-        return pp.map.origin(line, column);
-    };
-    std::vector<Token> tokens = lex(pp.text, file, map, c->diags);
+    std::vector<Token> tokens = lex(pp.text, file, &pp.map, c->diags);
     c->program.unit = parse(tokens, c->diags);
     SharedPrelude& prelude = shared_prelude();
     for (const Diagnostic& d : prelude.errors)

@@ -6,27 +6,55 @@
 
 namespace sljit {
 
+namespace {
+
+bool starts_at_or_before(const LineMap::Span& s, uint32_t line, uint32_t column) {
+    return s.out_line < line || (s.out_line == line && s.out_column <= column);
+}
+
+} // namespace
+
 SourceLoc LineMap::origin(uint32_t out_line, uint32_t out_column) const {
+    out_column = std::max<uint32_t>(out_column, 1);
+    auto it = std::partition_point(spans.begin(), spans.end(), [&](const Span& s) {
+        return starts_at_or_before(s, out_line, out_column);
+    });
+    return origin_before(static_cast<size_t>(it - spans.begin()), out_line, out_column);
+}
+
+SourceLoc LineMap::origin_before(size_t next, uint32_t out_line, uint32_t out_column) const {
     if (lines.empty()) return {};
     if (out_line == 0 || out_line > lines.size()) return lines.back();
-    out_column = std::max<uint32_t>(out_column, 1);
-    auto before = [](const Span& s, std::pair<uint32_t, uint32_t> p) {
-        return std::pair(s.out_line, s.out_column) <= p;
-    };
-    auto it = std::partition_point(spans.begin(), spans.end(), [&](const Span& s) {
-        return before(s, {out_line, out_column});
-    });
-    if (it == spans.begin() || std::prev(it)->out_line != out_line) {
+    if (next == 0 || spans[next - 1].out_line != out_line) {
         SourceLoc loc = lines[out_line - 1]; // a map without spans: whole verbatim lines
         if (loc.column == 1) loc.column = out_column;
         return loc;
     }
-    const Span& s = *std::prev(it);
+    const Span& s = spans[next - 1];
     if (!s.exact) return s.loc;
     SourceLoc loc = s.loc;
     uint64_t column = uint64_t{loc.column} + (out_column - s.out_column);
     loc.column = static_cast<uint32_t>(std::min<uint64_t>(column, UINT32_MAX));
     return loc;
+}
+
+SourceLoc LineMap::Cursor::origin(uint32_t out_line, uint32_t out_column) {
+    out_column = std::max<uint32_t>(out_column, 1);
+    const std::vector<Span>& spans = map_.spans;
+    auto after = [&](const Span& s) { return !starts_at_or_before(s, out_line, out_column); };
+    if (next_ > 0 && after(spans[next_ - 1])) {
+        next_ = 0; // went back: search from the start
+    }
+    // A few steps cover the next token; a long jump (a big macro's output) is searched.
+    constexpr size_t kSteps = 4;
+    size_t stop = std::min(spans.size(), next_ + kSteps);
+    while (next_ < stop && !after(spans[next_])) ++next_;
+    if (next_ == stop && stop < spans.size()) {
+        auto it = std::partition_point(spans.begin() + static_cast<std::ptrdiff_t>(next_),
+                                       spans.end(), [&](const Span& s) { return !after(s); });
+        next_ = static_cast<size_t>(it - spans.begin());
+    }
+    return map_.origin_before(next_, out_line, out_column);
 }
 
 PreprocessResult preprocess(uint32_t file, SourceManager& sources, Diagnostics& diags,

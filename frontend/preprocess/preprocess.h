@@ -47,6 +47,24 @@ struct LineMap {
     // The original position of one output position (both 1-based). A line out of range
     // gives the last entry of `lines`; an empty map gives SourceLoc{}.
     SourceLoc origin(uint32_t out_line, uint32_t out_column) const;
+
+    // origin() for positions asked in increasing order, as the lexer does: it resumes
+    // from the span of the previous answer instead of searching all spans each time.
+    // Any order gives origin()'s answers (a position before the last one, as after a
+    // `#line` in the lexed text, is searched for).
+    class Cursor {
+    public:
+        explicit Cursor(const LineMap& map) : map_(map) {}
+        SourceLoc origin(uint32_t out_line, uint32_t out_column);
+
+    private:
+        const LineMap& map_;
+        size_t next_ = 0; // the first span after the previous position
+    };
+
+private:
+    // The answer for a position given `next`, the index of the first span after it.
+    SourceLoc origin_before(size_t next, uint32_t out_line, uint32_t out_column) const;
 };
 
 struct PreprocessResult {

@@ -3,6 +3,8 @@
 #include "frontend/preprocess/preprocess_test_util.h"
 
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace sljit {
 namespace {
@@ -343,6 +345,38 @@ TEST(Preprocess, RandomInputNeverBreaksTheMap) {
         r.run(text);
         for (uint32_t line = 1; line <= r.result.map.lines.size(); ++line)
             EXPECT_NE(r.result.map.origin(line, 1).line, 0u);
+    }
+}
+
+bool same_loc(SourceLoc a, SourceLoc b) {
+    return a.file == b.file && a.line == b.line && a.column == b.column;
+}
+
+// The lexer's cursor answers as origin() does, whether asked in order (as the lexer asks),
+// backwards (after a `#line`), or jumping over a long line of macro output.
+TEST(Preprocess, CursorAgreesWithOrigin) {
+    PpRun r;
+    r.files["a.h"] = "#define TWICE(x) (x) + (x)\nfloat h = TWICE(2);\n";
+    r.run("#define ONE 1.0\n#include \"a.h\"\n  ONE + ONE; TWICE(TWICE(ONE)) x;\n"
+          "#line 40\nfloat y = TWICE(3) + 4;\n");
+    const LineMap& map = r.result.map;
+    std::vector<std::pair<uint32_t, uint32_t>> positions;
+    for (uint32_t line = 0; line <= map.lines.size() + 1; ++line)
+        for (uint32_t column = 0; column < 60; ++column) positions.emplace_back(line, column);
+    LineMap::Cursor forward(map);
+    for (auto [line, column] : positions)
+        EXPECT_TRUE(same_loc(forward.origin(line, column), map.origin(line, column)))
+            << line << ":" << column;
+    LineMap::Cursor backward(map);
+    for (auto it = positions.rbegin(); it != positions.rend(); ++it)
+        EXPECT_TRUE(same_loc(backward.origin(it->first, it->second),
+                             map.origin(it->first, it->second)))
+            << it->first << ":" << it->second;
+    LineMap::Cursor jumping(map);
+    for (size_t k = 0; k < positions.size(); k += 37) {
+        auto [line, column] = positions[(k * 7919) % positions.size()];
+        EXPECT_TRUE(same_loc(jumping.origin(line, column), map.origin(line, column)))
+            << line << ":" << column;
     }
 }
 

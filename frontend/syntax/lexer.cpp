@@ -1,7 +1,11 @@
 // The SL lexer: keywords, identifiers, numbers, strings with C escapes, operators.
 #include "frontend/syntax/lexer.h"
 
+#include "frontend/preprocess/preprocess.h"
+
+#include <charconv>
 #include <cstdlib>
+#include <optional>
 
 namespace sljit {
 
@@ -62,12 +66,14 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 class Lexer {
 public:
-    Lexer(std::string_view text, uint32_t file, const LocationMap& map, Diagnostics& diags)
-        : text_(text), file_(file), map_(map), diags_(diags) {}
+    Lexer(std::string_view text, uint32_t file, const LineMap* map, Diagnostics& diags)
+        : text_(text), file_(file), diags_(diags) {
+        if (map) map_.emplace(*map);
+    }
 
     std::vector<Token> run() {
         std::vector<Token> tokens;
-        tokens.reserve(text_.size() / 6 + 16); // about one token per six characters of SL
+        tokens.reserve(text_.size() / 3 + 16); // macros make SL dense: up to a token per 3 characters
         for (;;) {
             skip_space();
             Token t;
@@ -82,8 +88,8 @@ public:
     }
 
 private:
-    SourceLoc here() const {
-        if (map_) return map_(line_, column_);
+    SourceLoc here() {
+        if (map_) return map_->origin(line_, column_);
         return SourceLoc{file_, line_, column_};
     }
 
@@ -99,6 +105,17 @@ private:
             ++column_;
         }
         ++pos_;
+    }
+
+    // Moves past the characters from pos_ up to `end`, none of which is a newline.
+    void advance_within_line(size_t end) {
+        column_ += static_cast<uint32_t>(end - pos_);
+        pos_ = end;
+    }
+
+    size_t end_of_digits(size_t from) const {
+        while (from < text_.size() && is_digit(text_[from])) ++from;
+        return from;
     }
 
     void skip_space() {
@@ -152,11 +169,13 @@ private:
     bool lex_one(Token& t) {
         char c = peek();
         if (is_ident_start(c)) {
-            size_t begin = pos_;
-            while (pos_ < text_.size() && (is_ident_start(text_[pos_]) || is_digit(text_[pos_])))
-                advance();
-            t.text = std::string(text_.substr(begin, pos_ - begin));
-            t.kind = keyword_kind(t.text);
+            size_t end = pos_ + 1;
+            while (end < text_.size() && (is_ident_start(text_[end]) || is_digit(text_[end])))
+                ++end;
+            std::string_view word = text_.substr(pos_, end - pos_);
+            advance_within_line(end);
+            t.kind = keyword_kind(word);
+            t.text = std::string(word);
             return true;
         }
         if (is_digit(c) || (c == '.' && is_digit(peek(1)))) return lex_number(t);
@@ -166,29 +185,32 @@ private:
 
     bool lex_number(Token& t) {
         size_t begin = pos_;
-        while (is_digit(peek())) advance();
-        if (peek() == '.') {
-            advance();
-            while (is_digit(peek())) advance();
-        }
+        advance_within_line(end_of_digits(pos_));
+        if (peek() == '.') advance_within_line(end_of_digits(pos_ + 1));
         if ((peek() == 'e' || peek() == 'E') &&
             (is_digit(peek(1)) || ((peek(1) == '+' || peek(1) == '-') && is_digit(peek(2))))) {
-            advance();
-            if (peek() == '+' || peek() == '-') advance();
-            while (is_digit(peek())) advance();
+            advance_within_line(end_of_digits(pos_ + (is_digit(peek(1)) ? 1 : 2)));
         }
+        std::string_view digits = text_.substr(begin, pos_ - begin);
         // C-style suffixes (1.0f) appear in shaders ported from C; accept and ignore them.
         if (peek() == 'f' || peek() == 'F') advance();
         t.kind = TokenKind::Number;
         t.text = std::string(text_.substr(begin, pos_ - begin));
-        std::string digits = t.text;
-        if (!digits.empty() && (digits.back() == 'f' || digits.back() == 'F')) digits.pop_back();
-        t.number = std::strtod(digits.c_str(), nullptr);
+        t.number = to_double(digits);
         if (is_ident_start(peek())) {
             diags_.error(here(), "invalid suffix on number \"" + t.text + "\"");
             while (is_ident_start(peek()) || is_digit(peek())) advance();
         }
         return true;
+    }
+
+    // Correctly rounded, as strtod; out of range as strtod too (infinity, or 0 for an
+    // underflow), where from_chars would leave the value unset.
+    static double to_double(std::string_view digits) {
+        double value = 0;
+        auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        if (error == std::errc() && end == digits.data() + digits.size()) return value;
+        return std::strtod(std::string(digits).c_str(), nullptr);
     }
 
     bool lex_string(Token& t) {
@@ -296,7 +318,7 @@ private:
 
     std::string_view text_;
     uint32_t file_;
-    const LocationMap& map_;
+    std::optional<LineMap::Cursor> map_; // tokens come in order: the cursor moves forward
     Diagnostics& diags_;
     size_t pos_ = 0;
     uint32_t line_ = 1;
@@ -307,7 +329,7 @@ private:
 
 } // namespace
 
-std::vector<Token> lex(std::string_view text, uint32_t file, const LocationMap& map,
+std::vector<Token> lex(std::string_view text, uint32_t file, const LineMap* map,
                        Diagnostics& diags) {
     return Lexer(text, file, map, diags).run();
 }

@@ -4,17 +4,17 @@
 #include "frontend/diagnostics.h"
 #include "frontend/syntax/token.h"
 
-#include <functional>
 #include <string_view>
 #include <vector>
 
 namespace sljit {
 
-// Maps a (line, column) of the lexed text to its origin; identity when null.
-using LocationMap = std::function<SourceLoc(uint32_t line, uint32_t column)>;
+struct LineMap; // frontend/preprocess/preprocess.h
 
 // Lexes all of `text`; always ends with an End token. Bad characters are reported and skipped.
-std::vector<Token> lex(std::string_view text, uint32_t file, const LocationMap& map,
+// Token locations go through `map` (the preprocessor's, mapping the lexed text back to the
+// original files) or, when it is null, are positions in `text` of file `file`.
+std::vector<Token> lex(std::string_view text, uint32_t file, const LineMap* map,
                        Diagnostics& diags);
 
 } // namespace sljit
