@@ -12,6 +12,7 @@
 #include "runtime/ref/types.h"
 
 #include <array>
+#include <numbers>
 #include <optional>
 #include <string_view>
 
@@ -69,6 +70,11 @@ public:
     }
     Vec clamp(Vec x, Vec lo, Vec hi) { return sel(gt(x, lo), min_nan_to_b(x, hi), lo); } // ref::clamp
     Vec mix(Vec a, Vec b, Vec t) { return add(mul(sub(k(1), t), a), mul(t, b)); }
+    // ref::safe_mod: a - b·floor(a / b), and 0 where b is 0.
+    Vec mod(Vec a, Vec b) {
+        Vec r = sub(a, mul(b, floor(div(a, b))));
+        return sel(o_.compare(CmpOp::Eq, b, k(0)), k(0), r);
+    }
     Vec sqrt(Vec x) { return o_.unary(UnaryOp::Sqrt, max_nan_to_b(x, k(0))); }
     // ref::safe_log: the input clamped to the smallest normal float (NaN included).
     Vec log(Vec x) { return ref::log_of(*this, max_nan_to_b(x, k(ref::kSmallestNormal))); }
@@ -242,6 +248,10 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
     if (name == "exp.f.f") return one(ref::exp_of(m, f(0)));
     if (name == "log.f.f") return one(m.log(f(0)));
     if (name == "pow.f.ff") return one(ref::pow_of(m, f(0), f(1)));
+    if (name == "mod.f.ff") return one(m.mod(f(0), f(1)));
+    // The interpreter's x·(π/180) and x·(180/π), with the ratio rounded to float as there.
+    if (name == "radians.f.f") return one(m.mul(f(0), m.k(std::numbers::pi_v<float> / 180.0f)));
+    if (name == "degrees.f.f") return one(m.mul(f(0), m.k(180.0f / std::numbers::pi_v<float>)));
     if (name == "log.f.ff") { // ref::safe_log(x, base): safe_div(log x, log base), base 1 gives 0
         Vec den = m.log(f(1));
         return one(m.sel(ops_.compare(CmpOp::Eq, den, m.k(0)), m.k(0), m.div(m.log(f(0)), den)));

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace sljit::x86::testing {
@@ -58,6 +59,10 @@ const char* const kShaders[] = {
         if (t > 0.5) Ci = color(sin(x), cos(x), 0); else Ci = color(cos(x), tan(x), sin(x));
         Oi = color(sin(x), cos(u), 1);
     })",
+    // pow (runtime/ref/pow.h) with every edge pair: zeros, negative bases with integer and
+    // non-integer exponents, denormals, infinities, NaN; mod with b = 0; radians, degrees.
+    "surface powers() { Ci = color(pow(s, t), pow(t, s), pow(u, 0.5)); Oi = color(pow(s, 3), pow(-2, t), pow(t, -s)); }",
+    "surface modulo() { Ci = color(mod(s, t), mod(t, s), mod(u, 0.7)); Oi = color(radians(s), degrees(t), mod(s * 1e7, 3)); }",
     "surface tangent() { Ci = color(tan(s), tan(u), tan(t * 1e-3)); Oi = color(tan(t * 1e4), tan(1.5707964), 0); }",
     // filterstep: each filter inline (the default is Catmull-Rom), with and without a width,
     // widths of zero, below the bound, infinite and NaN included.
@@ -112,6 +117,28 @@ TEST_P(InlineBuiltinsTest, ExpLogBitExactOverTheirRange) {
     auto& s = batch.add("s", 1);
     for (size_t i = 0; i < xs.size(); ++i) s.at(0, i) = xs[i];
     ir::Function fn = compile_shader("surface sweep() { Ci = color(exp(s), exp(-s), log(s)); Oi = color(log(-s), log(s, 2), exp(s * 1e-3)); }");
+    EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
+}
+
+// pow over pairs spanning its range: bases from denormal to huge (both signs), exponents from
+// tiny to large (integers among them), results from underflow to overflow.
+TEST_P(InlineBuiltinsTest, PowBitExactOverItsRange) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    std::vector<std::pair<float, float>> xy;
+    for (int i = 0; i < 3001; ++i) {
+        const float x = std::ldexp(1.0f + float(i % 61) / 61.0f, i % 300 - 150) * (i % 7 == 3 ? -1.0f : 1.0f);
+        const float y = float((i * 37) % 401 - 200) * (i % 3 == 0 ? 1.0f : 0.0173f);
+        xy.push_back({x, y});
+    }
+    for (int i = 0; i < 2001; ++i) xy.push_back({0.9f + 0.0001f * float(i), float(i % 40) * 25.3f - 500.0f});
+    Batch batch(xy.size());
+    auto& s = batch.add("s", 1);
+    auto& t = batch.add("t", 1);
+    for (size_t i = 0; i < xy.size(); ++i) {
+        s.at(0, i) = xy[i].first;
+        t.at(0, i) = xy[i].second;
+    }
+    ir::Function fn = compile_shader("surface sweep() { Ci = color(pow(s, t), pow(s, -t), pow(-s, t)); Oi = color(pow(t, s), pow(s, 2.5), mod(s, t)); }");
     EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
 }
 
