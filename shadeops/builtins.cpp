@@ -314,6 +314,8 @@ constexpr BuiltinSpec kBuiltins[] = {
     {"float raylevel()", kPrelude},
     {"float isshadowray()", kPrelude},
     {"color visibility(point, point)", kPrelude},
+    {"float rayhittest(point, vector, output point, output vector)", kPrelude},
+    {"color caustic(point, normal)", kPrelude},
     {"float fulltrace(point, vector, output color, output float, output point, output vector, "
      "output point, output vector)",
      kPrelude},

@@ -131,6 +131,21 @@ color visibility(point from; point to)
     return 1;
 }
 
+/* Nothing is hit: the distance is beyond any scene (1e30, as fulltrace's), and the hit
+ * point is where the ray left, the normal 0 (as fulltrace's). */
+float rayhittest(point from; vector dir; output point Phit; output vector Nhit)
+{
+    Phit = from;
+    Nhit = 0;
+    return 1.0e30;
+}
+
+/* BMRT's (and PRMan 11's) photon-map caustics: with nothing to focus light, none arrives. */
+color caustic(point pos; normal Nn)
+{
+    return 0;
+}
+
 /* Returns 0, no hit: the hit distance is beyond any scene (1e30), and the ray leaves from
  * where it started, in its own direction. */
 float fulltrace(point pos; vector dir; output color hitcolor; output float hitdist;

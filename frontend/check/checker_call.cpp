@@ -81,13 +81,13 @@ bool known_param(const std::string& fn, const std::string& name) {
 const char* foreign_function(const std::string& name) {
     static const std::pair<const char*, const char*> kForeign[] = {
         {"rayinfo", "PRMan 13 ray tracing"},      {"transmission", "PRMan 11 ray tracing"},
-        {"photonmap", "PRMan 11 photon maps"},    {"caustic", "PRMan 11 photon maps"},
+        {"photonmap", "PRMan 11 photon maps"},
         {"subsurface", "PRMan 13 subsurface"},    {"bake3d", "PRMan 13 point-cloud baking"},
         {"texture3d", "PRMan 13 point clouds"},   {"bake", "PRMan 12 baking"},
         {"ptexture", "PRMan 15 Ptex"},            {"getlights", "RSL 2 shader objects"},
         {"resize", "PRMan 13 resizable arrays"},  {"push", "PRMan 13 resizable arrays"},
         {"pop", "PRMan 13 resizable arrays"},     {"shadingnormal", "PRMan 13"},
-        {"isindirectray", "3Delight ray tracing"}, {"rayhittest", "BMRT ray tracing"},
+        {"isindirectray", "3Delight ray tracing"},
     };
     for (const auto& [fn, origin] : kForeign)
         if (name == fn) return origin;
