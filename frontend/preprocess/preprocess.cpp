@@ -183,6 +183,7 @@ Preprocessor::Preprocessor(SourceManager& sources, Diagnostics& diags,
     : sources_(sources), diags_(diags), options_(options) {}
 
 std::shared_ptr<Macro> Preprocessor::find(std::string_view name) const {
+    if (!macro_names_.may_contain(name)) return nullptr;
     auto it = macros_.find(name);
     return it == macros_.end() ? nullptr : it->second;
 }
@@ -217,6 +218,7 @@ void Preprocessor::predefine() {
         auto m = std::make_shared<Macro>();
         m->name = name;
         m->builtin = kind;
+        macro_names_.add(m->name);
         macros_[m->name] = m;
     }
     define_from_option("__SLJIT__", "1");
@@ -234,7 +236,10 @@ void Preprocessor::define_from_option(const std::string& name, const std::string
     tokenize_line(line, toks, false);
     for (Token& t : toks)
         t.loc = {};
-    if (std::shared_ptr<Macro> m = parse_define(toks, diags_)) macros_[m->name] = m;
+    if (std::shared_ptr<Macro> m = parse_define(toks, diags_)) {
+        macro_names_.add(m->name);
+        macros_[m->name] = m;
+    }
 }
 
 void Preprocessor::push_file(uint32_t file, const std::string* text, const std::string& path) {
@@ -313,7 +318,7 @@ bool Preprocessor::mentions_macro(std::string_view s) const {
         }
         TokKind kind;
         size_t len = lex_token(s, i, kind);
-        if (kind == TokKind::Ident && macros_.find(s.substr(i, len)) != macros_.end()) return true;
+        if (kind == TokKind::Ident && find(s.substr(i, len))) return true;
         i += len;
     }
     return false;

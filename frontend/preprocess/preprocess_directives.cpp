@@ -203,6 +203,7 @@ void Preprocessor::do_define(const std::vector<Token>& toks) {
         retire(it->second);
         it->second = m;
     } else {
+        macro_names_.add(m->name);
         macros_.emplace(m->name, m);
     }
 }

@@ -4,6 +4,7 @@
 
 #include "frontend/preprocess/preprocess.h"
 
+#include <bitset>
 #include <deque>
 #include <memory>
 #include <string_view>
@@ -159,6 +160,24 @@ private:
     bool line_empty_ = true;
 };
 
+// A quick "certainly not a macro" for identifiers: one bit per (length, first and last
+// character) of every name ever defined. Most identifiers of a shader miss and skip the
+// hash lookup. An undefined name keeps its bit: it only filters.
+class NameFilter {
+public:
+    void add(std::string_view name) { bits_.set(key(name)); }
+    bool may_contain(std::string_view name) const { return bits_.test(key(name)); }
+
+private:
+    static constexpr size_t kBits = 1024;
+    static size_t key(std::string_view name) {
+        if (name.empty()) return 0;
+        auto c = [](char ch) { return static_cast<size_t>(static_cast<unsigned char>(ch)); };
+        return (name.size() * 131 + c(name.front()) * 7 + c(name.back())) % kBits;
+    }
+    std::bitset<kBits> bits_;
+};
+
 class Preprocessor;
 
 // Expands one token sequence (a source line, an argument, a directive's operands).
@@ -273,6 +292,7 @@ private:
     const PreprocessOptions& options_;
     Emitter out_;
     std::unordered_map<std::string, std::shared_ptr<Macro>, Hash, Eq> macros_;
+    NameFilter macro_names_; // every name macros_ ever held
     std::deque<std::string> texts_; // file contents being read
     std::vector<FileState> files_;
     std::vector<Cond> cond_;
