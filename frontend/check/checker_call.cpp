@@ -43,6 +43,7 @@ int arg_cost(const SignatureParam& param, const Expr& arg) {
     if (arg.kind == ExprKind::Tuple && arg.args.size() == 3 && p.is_triple()) return 1;
     if (a.is_point_like() && p.is_point_like()) return 1;
     if (a.is_float() && (p.is_triple() || p.is_matrix())) return 3;
+    if (a.is_bool() && p.is_triple()) return 4; // through float, as is_assignable allows
     return kNoMatch;
 }
 

@@ -43,7 +43,8 @@ bool is_assignable(Type to, Type from) {
                to.array_length == from.array_length;
     }
     if (to == from) return true;
-    if (from.is_bool()) return to.is_float();
+    // A relation is 1 or 0, and like a float fills a triple (Oi = (alpha > 0.5)).
+    if (from.is_bool()) return to.is_float() || to.is_triple();
     if (from.is_float()) return to.is_triple() || to.is_matrix();
     return to.is_point_like() && from.is_point_like();
 }
