@@ -59,12 +59,16 @@ bool Builder::any_varying(std::span<const ValueId> ops) const {
     return false;
 }
 
-ValueId Builder::append(Inst inst) {
+ValueId Builder::append(Inst&& inst) {
     if (inst.has_result()) note_type(inst.result, inst.type);
     for (ValueId v : inst.ops) type_of(v); // checks that operands exist
     bool term = inst.info().terminator;
-    region().insts.push_back(std::move(inst));
-    ValueId r = region().insts.back().result;
+    ValueId r = inst.result;
+    std::vector<Inst>& insts = region().insts;
+    // Regions of a few instructions are the common case: start there rather than grow
+    // (and move every instruction) at one, two and four.
+    if (insts.capacity() == 0) insts.reserve(4);
+    insts.push_back(std::move(inst));
     Frame& f = *frames_.back();
     if (term && !f.dead) {
         f.dead = true;
@@ -394,7 +398,7 @@ ValueId Builder::blend(ValueId m, ValueId n, ValueId o) { return op(Opcode::Blen
 
 // ----- control flow
 
-Inst& Builder::open_construct(Inst inst, int region_index, int kind) {
+Inst& Builder::open_construct(Inst&& inst, int region_index, int kind) {
     inst.regions.resize(op_info(inst.op).regions);
     append(std::move(inst));
     Inst& c = region().insts.back();

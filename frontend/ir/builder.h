@@ -179,7 +179,7 @@ public:
 
     // Appends an instruction as is (the caller has set its fields; result ids must come
     // from function().new_value()). Returns its result. For passes.
-    ValueId append(Inst inst);
+    ValueId append(Inst&& inst);
 
 private:
     struct Frame;
@@ -188,7 +188,7 @@ private:
     ValueId emit_arith(Opcode op, ValueId a, ValueId b);
     bool any_varying(std::span<const ValueId> ops) const;
     Region& region();
-    Inst& open_construct(Inst inst, int region_index, int kind);
+    Inst& open_construct(Inst&& inst, int region_index, int kind);
     void close(int kind);
     void note_type(ValueId v, Type t);
     std::string unique_slot_name(std::string_view base);
