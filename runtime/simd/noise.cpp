@@ -93,29 +93,16 @@ template <int D> HWY_INLINE Corners<D> periodic_corners(const float* in) {
 template <int kBit> HWY_INLINE VF flip_sign_by_bit(VF x, VU h) {
     VU at_sign = hn::ShiftLeft<31 - kBit>(h);
     if constexpr (kBit == 0) return flip_sign(x, at_sign); // the shift cleared the rest
-#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-    // x ^ (at_sign & 0x80000000) as one vpternlogd (truth table 0x78), which Highway 1.0
-    // does not expose.
-    const __m512i bits = _mm512_ternarylogic_epi32(_mm512_castps_si512(x.raw), at_sign.raw,
-                                                   _mm512_set1_epi32(INT32_MIN), 0x78);
-    return VF{_mm512_castsi512_ps(bits)};
-#else
     return flip_sign(x, hn::And(at_sign, splat_u32(0x80000000u)));
-#endif
 }
 
 // Where every bit of kBits is clear in h.
 template <uint32_t kBits> HWY_INLINE MF bits_clear(VU h) {
-#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-    return MF{_mm512_testn_epi32_mask(h.raw, splat_u32(kBits).raw)}; // one vptestnmd
-#else
     return to_float_mask(hn::And(h, splat_u32(kBits)) == hn::Zero(DU()));
-#endif
 }
 
 // Bit kBit of h ? yes : no. AVX2 has no mask registers and blendvps reads only the sign bit,
-// so a shift is the whole test there; AVX-512 (vptestmd) and NEON (cmtst) test a bit in one
-// instruction.
+// so a shift is the whole test there; NEON (cmtst) tests a bit in one instruction.
 template <int kBit> HWY_INLINE VF select_on_bit(VU h, VF yes, VF no) {
 #if HWY_TARGET == HWY_AVX2
     VF r = hn::IfNegativeThenElse(hn::BitCast(DF(), hn::ShiftLeft<31 - kBit>(h)), yes, no);
