@@ -87,6 +87,13 @@ void spline_kernel(const float* in, float* out, uint32_t count) {
     const VI w = hn::Set(di, int(lanes()));
     const VI lane = hn::Iota(di, 0);
     const VI first = seg * hn::Set(di, b.step);
+    // The lanes of each segment past the first, compared once for every knot and component;
+    // the selection is unrolled over the segments a kernel can select (each a uniform,
+    // predicted branch), so no loop over the segments runs per knot.
+    MF in_segment[kMaxSelectSegments];
+#pragma GCC unroll 8
+    for (int s = 1; s < kMaxSelectSegments; ++s)
+        in_segment[s] = hn::RebindMask(DF(), seg == hn::Set(di, s));
 #pragma GCC unroll 3
     for (int c = 0; c < Comps; ++c) {
         VF k[4];
@@ -94,9 +101,9 @@ void spline_kernel(const float* in, float* out, uint32_t count) {
         for (int j = 0; j < 4; ++j) {
             if (select) {
                 k[j] = knot_row(j, c);
-                for (int s = 1; s < nsegs; ++s)
-                    k[j] = hn::IfThenElse(hn::RebindMask(DF(), seg == hn::Set(di, s)),
-                                          knot_row(s * b.step + j, c), k[j]);
+#pragma GCC unroll 8
+                for (int s = 1; s < kMaxSelectSegments; ++s)
+                    if (s < nsegs) k[j] = hn::IfThenElse(in_segment[s], knot_row(s * b.step + j, c), k[j]);
             } else {
                 VI index =
                     ((first + hn::Set(di, j)) * hn::Set(di, Comps) + hn::Set(di, c)) * w + lane;
