@@ -33,10 +33,10 @@ public:
                 i.ops[0] < is_condition_.size())
                 is_condition_[i.ops[0]] = true;
         });
-        for (bool changed = true; changed;) {
+        for (bool again = true; again;) {
             if (divergence_stale_) d_ = analyze_divergence(fn_, types_);
             divergence_stale_ = false;
-            changed = iterate();
+            again = iterate();
         }
         return apply();
     }
@@ -44,9 +44,13 @@ public:
 private:
     bool is_varying(ValueId v) const { return v < types_.size() && types_[v].varying; }
 
-    // One pass over the function with the divergence of the current guess.
+    // One pass over the function with the divergence of the current guess; true when
+    // another pass may change something. Operands come before their users in the walk, so
+    // a value's new type is seen by its users in the same pass: only a local turned
+    // varying (read by loads that may come earlier, as in a loop) or a changed if or loop
+    // condition (the divergence) can change more.
     bool iterate() {
-        bool changed = false;
+        bool local_changed = false; // a local became varying
         walk_divergent(fn_, d_, types_, [&](const Inst& i, bool divergent) {
             bool v = false;
             for (ValueId o : i.ops) v = v || is_varying(o);
@@ -69,21 +73,21 @@ private:
                 for (const SlotArg& a : i.slot_args)
                     if (!a.out) v = v || slot_varying(a.slot);
                 for (const SlotArg& a : i.slot_args)
-                    if (a.out && (v || divergent)) changed = make_varying(a.slot) || changed;
+                    if (a.out && (v || divergent))
+                        local_changed = make_varying(a.slot) || local_changed;
                 break;
             case Opcode::Store:
             case Opcode::StoreElem:
-                if (v || divergent) changed = make_varying(i.slot) || changed;
+                if (v || divergent) local_changed = make_varying(i.slot) || local_changed;
                 break;
             default: break;
             }
             if (i.has_result() && i.result < types_.size() && types_[i.result].varying != v) {
                 types_[i.result].varying = v;
-                changed = true;
                 if (is_condition_[i.result]) divergence_stale_ = true;
             }
         });
-        return changed;
+        return local_changed || divergence_stale_;
     }
 
     bool slot_varying(SlotId s) const { return s < slot_varying_.size() && slot_varying_[s]; }
