@@ -7,6 +7,7 @@
 
 #include "runtime/ref/explog.h"
 #include "runtime/ref/filterstep.h"
+#include "runtime/ref/inverse_trig.h"
 #include "runtime/ref/pow.h"
 #include "runtime/ref/trig.h"
 #include "runtime/ref/types.h"
@@ -25,7 +26,8 @@ bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.
 // A triple as three registers.
 using V3 = std::array<Vec, 3>;
 
-// Also the arithmetic runtime/ref/trig.h's, explog.h's and pow.h's algorithms run on (V, M, and the ops it names).
+// Also the arithmetic runtime/ref/trig.h's, explog.h's, pow.h's and inverse_trig.h's
+// algorithms run on (V, M, and the ops it names).
 class InlineMath {
 public:
     using V = Vec;
@@ -249,6 +251,11 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
     if (name == "log.f.f") return one(m.log(f(0)));
     if (name == "pow.f.ff") return one(ref::pow_of(m, f(0), f(1)));
     if (name == "mod.f.ff") return one(m.mod(f(0), f(1)));
+    // ref::safe_asin and safe_acos clamp to [-1, 1]; safe_atan2's rules are atan2_of's.
+    if (name == "asin.f.f") return one(ref::asin_of(m, m.clamp(f(0), m.k(-1), m.k(1))));
+    if (name == "acos.f.f") return one(ref::acos_of(m, m.clamp(f(0), m.k(-1), m.k(1))));
+    if (name == "atan.f.f") return one(ref::atan_of(m, f(0)));
+    if (name == "atan.f.ff") return one(ref::atan2_of(m, f(0), f(1)));
     // The interpreter's x·(π/180) and x·(180/π), with the ratio rounded to float as there.
     if (name == "radians.f.f") return one(m.mul(f(0), m.k(std::numbers::pi_v<float> / 180.0f)));
     if (name == "degrees.f.f") return one(m.mul(f(0), m.k(180.0f / std::numbers::pi_v<float>)));

@@ -3,6 +3,7 @@
 #include "jit/interp/builtins.h"
 
 #include "runtime/ref/explog.h"
+#include "runtime/ref/inverse_trig.h"
 #include "runtime/ref/math.h"
 #include "runtime/ref/trig.h"
 
@@ -59,7 +60,8 @@ template <typename T> void add_math_builtins(BuiltinTable<T>& t) {
     }
     unary(t, "asin.f.f", [](T x) { return ref::safe_asin(x); });
     unary(t, "acos.f.f", [](T x) { return ref::safe_acos(x); });
-    unary(t, "atan.f.f", [](T x) { return std::atan(x); });
+    if constexpr (std::is_same_v<T, float>) unary(t, "atan.f.f", [](T x) { return ref::atan_f(x); }); // inverse_trig.h
+    else unary(t, "atan.f.f", [](T x) { return std::atan(x); });
     binary(t, "atan.f.ff", [](T y, T x) { return ref::safe_atan2(y, x); });
     binary(t, "pow.f.ff", [](T x, T y) { return ref::safe_pow(x, y); });
     unary(t, "sqrt.f.f", [](T x) { return ref::safe_sqrt(x); });

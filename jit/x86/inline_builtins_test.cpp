@@ -63,6 +63,9 @@ const char* const kShaders[] = {
     // non-integer exponents, denormals, infinities, NaN; mod with b = 0; radians, degrees.
     "surface powers() { Ci = color(pow(s, t), pow(t, s), pow(u, 0.5)); Oi = color(pow(s, 3), pow(-2, t), pow(t, -s)); }",
     "surface modulo() { Ci = color(mod(s, t), mod(t, s), mod(u, 0.7)); Oi = color(radians(s), degrees(t), mod(s * 1e7, 3)); }",
+    // asin, acos (clamped to [-1, 1]), atan and atan2 with every edge pair: signed zeros,
+    // infinities, both zero, NaN.
+    "surface inverse_trig() { Ci = color(asin(s), acos(t), atan(s)); Oi = color(atan(s, t), atan(t, s), asin(u * 0.3)); }",
     "surface tangent() { Ci = color(tan(s), tan(u), tan(t * 1e-3)); Oi = color(tan(t * 1e4), tan(1.5707964), 0); }",
     // filterstep: each filter inline (the default is Catmull-Rom), with and without a width,
     // widths of zero, below the bound, infinite and NaN included.
@@ -139,6 +142,23 @@ TEST_P(InlineBuiltinsTest, PowBitExactOverItsRange) {
         t.at(0, i) = xy[i].second;
     }
     ir::Function fn = compile_shader("surface sweep() { Ci = color(pow(s, t), pow(s, -t), pow(-s, t)); Oi = color(pow(t, s), pow(s, 2.5), mod(s, t)); }");
+    EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
+}
+
+// asin, acos and atan over their domains (every binade), atan2 over every quadrant.
+TEST_P(InlineBuiltinsTest, InverseTrigBitExactOverItsRange) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    std::vector<float> xs;
+    for (int i = 0; i < 4001; ++i) xs.push_back(-1.0f + 0.0005f * float(i) + 1e-5f * float(i % 7));
+    for (uint32_t bits = 1; bits < 0x7f800000u; bits += 0x51e1fu) xs.push_back(std::bit_cast<float>(bits));
+    Batch batch(xs.size());
+    auto& s = batch.add("s", 1);
+    auto& t = batch.add("t", 1);
+    for (size_t i = 0; i < xs.size(); ++i) {
+        s.at(0, i) = xs[i];
+        t.at(0, i) = xs[(i * 7919) % xs.size()] * (i % 2 ? -1.0f : 1.0f);
+    }
+    ir::Function fn = compile_shader("surface sweep() { Ci = color(asin(s), acos(s), atan(s)); Oi = color(atan(-s), atan(s, t), atan(t, -s)); }");
     EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "");
 }
 

@@ -2,6 +2,7 @@
 #include "runtime/ref/math.h"
 
 #include "runtime/ref/explog.h"
+#include "runtime/ref/inverse_trig.h"
 #include "runtime/ref/pow.h"
 
 #include <cmath>
@@ -36,12 +37,16 @@ template <typename T> T safe_pow(T x, T y) {
     return std::pow(x, y);
 }
 
+// Float runs sljit's own asin, acos and atan2 (inverse_trig.h), which the JIT reproduces bit for
+// bit; double keeps the library's.
 template <typename T> T safe_acos(T x) {
-    return std::acos(clamp(x, T(-1), T(1)));
+    if constexpr (std::is_same_v<T, float>) return acos_f(clamp(x, T(-1), T(1)));
+    else return std::acos(clamp(x, T(-1), T(1)));
 }
 
 template <typename T> T safe_asin(T x) {
-    return std::asin(clamp(x, T(-1), T(1)));
+    if constexpr (std::is_same_v<T, float>) return asin_f(clamp(x, T(-1), T(1)));
+    else return std::asin(clamp(x, T(-1), T(1)));
 }
 
 // Float is sljit's own log (explog.h), which the JIT reproduces bit for bit; double keeps the
@@ -59,6 +64,7 @@ template <typename T> T safe_log(T x, T base) {
 // Both zeros of either sign give 0: the direction is undefined, and std::atan2 would give
 // ±π for a negative-zero x.
 template <typename T> T safe_atan2(T y, T x) {
+    if constexpr (std::is_same_v<T, float>) return atan2_f(y, x); // the same rule inside
     if (y == T(0) && x == T(0)) return T(0);
     return std::atan2(y, x);
 }

@@ -1,6 +1,6 @@
-// The scalar arithmetic that trig.h's and explog.h's algorithm templates run on in the
-// reference: plain float operations, conditions as bools, the exponent bit operations on
-// the float's bits. Both sides of every select are computed, as the vector code computes
+// The scalar arithmetic that trig.h's, explog.h's, pow.h's and inverse_trig.h's algorithm
+// templates run on in the reference: plain float operations, conditions as bools, the
+// exponent bit operations on the float's bits. Both sides of every select are computed, as the vector code computes
 // them; picking one of two values gives the same bits as computing only that one.
 #pragma once
 
@@ -19,6 +19,7 @@ struct ScalarArith {
     V mul(V a, V b) const { return a * b; }
     V div(V a, V b) const { return a / b; }
     V abs(V a) const { return std::fabs(a); }
+    V sqrt(V a) const { return std::sqrt(a); } // correctly rounded, as vsqrtps; callers pass a ≥ 0
     V neg(V a) const { return -a; }
     // The templates floor only small values (|a| < 2^13): truncation, less one when that
     // rounded up, is IEEE floor there up to the sign of zero, which no caller observes
