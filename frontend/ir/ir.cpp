@@ -134,8 +134,13 @@ bool shader_kind_by_name(std::string_view name, ShaderKind& out) {
 }
 
 SlotId Function::find_slot(std::string_view n) const {
-    for (size_t i = 0; i < slots.size(); ++i)
-        if (slots[i].name == n) return static_cast<SlotId>(i);
+    // Names made unique differ mostly in their last character (x.1, x.2, ...): testing it
+    // first rejects them without a call to compare the whole name.
+    for (size_t i = 0; i < slots.size(); ++i) {
+        const std::string& s = slots[i].name;
+        if (s.size() == n.size() && (n.empty() || s.back() == n.back()) && s == n)
+            return static_cast<SlotId>(i);
+    }
     return kNoSlot;
 }
 
