@@ -141,8 +141,8 @@ private:
     VectorOps& o_;
 };
 
-// trig.h's wide lanes of a block: out holds the fast results, and the lanes beyond the fast
-// range (rare) get the wide function's.
+// trig.h's wide lanes of a block: the lanes beyond the fast range (rare) get the wide
+// function's result; the others of out are left as they are (the caller does not read them).
 template <float (*Wide)(float)> void wide_trig_lanes(const float* in, float* out, uint32_t width) {
     for (uint32_t i = 0; i < width; ++i)
         if (ref::trig_needs_wide(in[i])) out[i] = Wide(in[i]);
@@ -173,7 +173,7 @@ const ir::Region* region_of(const ir::Region& r, const ir::Inst* inst) {
 }
 
 // trig.h's fast path for each wanted function on every lane; when a lane needs the wide path,
-// x and the fast results go to scratch and C++ calls fill in those lanes.
+// x goes to scratch and C++ calls write those lanes' results there.
 TrigResults inline_trig(VectorOps& ops, int32_t scratch, Vec x, const TrigSet& wanted) {
     static constexpr CountedKernelFn kWide[kTrigCount] = {&wide_trig_lanes<&ref::sin_wide>,
                                                           &wide_trig_lanes<&ref::cos_wide>,
@@ -187,16 +187,17 @@ TrigResults inline_trig(VectorOps& ops, int32_t scratch, Vec x, const TrigSet& w
     if (wanted[kTan]) r[kTan] = ref::tan_from(m, x, ax, parts);
     Mask in_range = ops.compare(CmpOp::Le, ax, m.k(ref::kTrigFastLimit)); // false for NaN
     const int32_t lane = ops.width() * 4;
-    for (int f = 0; f < kTrigCount; ++f)
-        if (wanted[size_t(f)]) ops.store(scratch + (1 + f) * lane, r[size_t(f)]);
     Label done = ops.new_label();
     ops.branch_if_none(ops.mask_not(in_range), done);
     ops.store(scratch, x);
     for (int f = 0; f < kTrigCount; ++f)
         if (wanted[size_t(f)]) ops.call_counted_kernel(kWide[f], scratch, scratch + (1 + f) * lane, uint32_t(ops.width()));
     ops.bind(done);
+    // The wide lanes from scratch, which only the taken branch wrote; the fast results stay
+    // in registers (the load's other lanes, whatever scratch held, are not selected), so no
+    // store and reload lies on their path when every lane is in range.
     for (int f = 0; f < kTrigCount; ++f)
-        if (wanted[size_t(f)]) r[size_t(f)] = ops.load(scratch + (1 + f) * lane);
+        if (wanted[size_t(f)]) r[size_t(f)] = m.sel(in_range, r[size_t(f)], ops.load(scratch + (1 + f) * lane));
     return r;
 }
 
