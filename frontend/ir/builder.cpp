@@ -1,6 +1,7 @@
 // Builder: appends instructions, infers result types and tracks the open constructs.
 #include "frontend/ir/builder.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -25,6 +26,7 @@ Builder::Builder(Function& fn) : Builder(fn, fn.body) {}
 
 Builder::Builder(Function& fn, Region& into) : fn_(fn), root_(&into) {
     types_ = value_types(fn);
+    known_ = types_.size();
     frames_.push_back(std::make_unique<Frame>());
 }
 
@@ -36,12 +38,14 @@ void Builder::fail(const char* what) const {
 }
 
 Type Builder::type_of(ValueId v) const {
-    if (v >= types_.size()) fail("operand is not a value of this function");
+    if (v >= known_) fail("operand is not a value of this function");
     return types_[v];
 }
 
 void Builder::note_type(ValueId v, Type t) {
-    if (v >= types_.size()) types_.resize(v + 1);
+    // Values come one at a time: grow by doubling, not by one each.
+    if (v >= types_.size()) types_.resize(std::max<size_t>(v + 1, 2 * types_.size()));
+    known_ = std::max<size_t>(known_, v + 1);
     types_[v] = t;
 }
 

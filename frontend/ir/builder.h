@@ -197,7 +197,8 @@ private:
     Function& fn_;
     Region* root_;
     SlotId init_slot_ = kNoSlot;
-    std::vector<Type> types_;
+    std::vector<Type> types_; // by value id; ids from known_ on are not values yet
+    size_t known_ = 0;        // one past the highest id with a type
     std::vector<std::unique_ptr<Frame>> frames_;
     // Per base name, the suffix this builder last gave a slot (0: the bare name). Slots are
     // never removed while a builder works, so every earlier candidate is still taken and

@@ -41,6 +41,20 @@ SourceLoc LineMap::origin_before(size_t next, uint32_t out_line, uint32_t out_co
 SourceLoc LineMap::Cursor::origin(uint32_t out_line, uint32_t out_column) {
     out_column = std::max<uint32_t>(out_column, 1);
     const std::vector<Span>& spans = map_.spans;
+    // Most tokens fall in the span of the token before: on its line, before the next span.
+    if (next_ > 0 && out_line <= map_.lines.size()) {
+        const Span& s = spans[next_ - 1];
+        bool in_span = s.out_line == out_line && s.out_column <= out_column &&
+                       (next_ == spans.size() || spans[next_].out_line != out_line ||
+                        out_column < spans[next_].out_column);
+        if (in_span && !s.exact) return s.loc;
+        if (in_span) {
+            SourceLoc loc = s.loc;
+            uint64_t column = uint64_t{loc.column} + (out_column - s.out_column);
+            loc.column = static_cast<uint32_t>(std::min<uint64_t>(column, UINT32_MAX));
+            return loc;
+        }
+    }
     auto after = [&](const Span& s) { return !starts_at_or_before(s, out_line, out_column); };
     if (next_ > 0 && after(spans[next_ - 1])) {
         next_ = 0; // went back: search from the start
