@@ -15,6 +15,10 @@
 #include <cstring>
 #include <memory>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace sljit::jit {
 
 namespace {
@@ -193,6 +197,36 @@ void read_inputs(const Inputs& in, int w, size_t start, uint32_t count, uint8_t*
     for (const ComponentCopy& c : in.fixed) std::memcpy(frame + c.offset, c.data, lanes * 4);
 }
 
+#if defined(__x86_64__)
+// A full block's inputs on x86 as one vector move per component, of the width of the JIT's
+// loads of those lanes: the baseline build's memcpy stores them in 16-byte pieces, and a
+// wider load of several smaller stores cannot be forwarded from them, so the block's first
+// loads would wait for the copies to reach the cache.
+__attribute__((target("avx2"))) void read_inputs_ymm(const Inputs& in, size_t start, uint8_t* frame) {
+    for (const ComponentCopy& c : in.varying)
+        _mm256_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm256_loadu_ps(c.data + start));
+    for (const ComponentCopy& c : in.fixed)
+        _mm256_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm256_loadu_ps(c.data));
+}
+__attribute__((target("avx512f"))) void read_inputs_zmm(const Inputs& in, size_t start, uint8_t* frame) {
+    for (const ComponentCopy& c : in.varying)
+        _mm512_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm512_loadu_ps(c.data + start));
+    for (const ComponentCopy& c : in.fixed)
+        _mm512_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm512_loadu_ps(c.data));
+}
+#endif
+
+// A block's inputs; `full` is the block's count when it is whole (8 or 16), else 0.
+void read_block_inputs(const Inputs& in, int w, uint32_t full, size_t start, uint32_t count, uint8_t* frame) {
+#if defined(__x86_64__)
+    if (full == 8) return read_inputs_ymm(in, start, frame);
+    if (full == 16) return read_inputs_zmm(in, start, frame);
+#endif
+    if (full == 8) read_inputs<8>(in, w, start, count, frame);
+    else if (full == 16) read_inputs<16>(in, w, start, count, frame);
+    else read_inputs<0>(in, w, start, count, frame);
+}
+
 template <uint32_t Lanes>
 void write_outputs(const std::vector<ComponentCopy>& out, size_t start, uint32_t count, const uint8_t* frame) {
     const size_t live = Lanes ? Lanes : count;
@@ -362,9 +396,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         if (count != mask_count) write_entry_mask(w, count, frame.get() + p.layout.entry_mask);
         mask_count = count;
         const uint32_t full = count == uint32_t(w) ? count : 0; // 8 or 16: the fast paths
-        if (full == 8) read_inputs<8>(inputs, w, start, count, frame.get());
-        else if (full == 16) read_inputs<16>(inputs, w, start, count, frame.get());
-        else read_inputs<0>(inputs, w, start, count, frame.get());
+        read_block_inputs(inputs, w, full, start, count, frame.get());
         if (p.fn.kind == ir::ShaderKind::Light) read_light_inputs(p, batch, uint32_t(start), count, frame.get());
         st.block_start = uint32_t(start);
         st.block_count = count;
