@@ -73,17 +73,17 @@ public:
 
     std::vector<Token> run() {
         std::vector<Token> tokens;
-        tokens.reserve(text_.size() / 3 + 16); // macros make SL dense: up to a token per 3 characters
+        // Macro output makes SL dense: up to about a token per three characters.
+        tokens.reserve(text_.size() / 3 + 16);
         for (;;) {
             skip_space();
-            Token t;
+            Token& t = tokens.emplace_back(); // made in place; dropped if nothing is lexed
             t.loc = here();
             if (pos_ >= text_.size()) {
                 t.kind = TokenKind::End;
-                tokens.push_back(std::move(t));
                 return tokens;
             }
-            if (lex_one(t)) tokens.push_back(std::move(t));
+            if (!lex_one(t)) tokens.pop_back();
         }
     }
 
