@@ -324,16 +324,24 @@ void Preprocessor::check_literal(const LogicalLine& line) {
         diags_.error(line.bad_literal, "unterminated character literal");
 }
 
+// The identifiers of the line as lex_token() splits it, without lexing the rest: numbers
+// (1e5, 0x1F) and literals are skipped whole, any other character holds no identifier.
 bool Preprocessor::mentions_macro(std::string_view s) const {
     for (size_t i = 0; i < s.size();) {
-        if (is_blank(s[i])) {
+        char c = s[i];
+        if (is_word(c) && !(c >= '0' && c <= '9')) {
+            size_t end = i + 1;
+            while (end < s.size() && is_word(s[end])) ++end;
+            std::string_view name = s.substr(i, end - i);
+            if (macro_names_.may_contain(name) && macros_.find(name) != macros_.end())
+                return true;
+            i = end;
+        } else if ((c >= '0' && c <= '9') || c == '"' || c == '\'') {
+            TokKind kind;
+            i += lex_token(s, i, kind);
+        } else {
             ++i;
-            continue;
         }
-        TokKind kind;
-        size_t len = lex_token(s, i, kind);
-        if (kind == TokKind::Ident && find(s.substr(i, len))) return true;
-        i += len;
     }
     return false;
 }
