@@ -5,6 +5,8 @@
 // (fmax b, a = a > b ? a : b), and min_nan_to_b likewise.
 #include "jit/common/lowering.h"
 
+#include "jit/common/inline_trig.h"
+
 #include "runtime/ref/explog.h"
 #include "runtime/ref/filterstep.h"
 #include "runtime/ref/inverse_trig.h"
@@ -202,6 +204,12 @@ TrigResults inline_trig(VectorOps& ops, int32_t scratch, Vec x, const TrigSet& w
 }
 
 } // namespace
+
+Vec inline_cos(VectorOps& ops, int32_t scratch, Vec x) {
+    TrigSet wanted{};
+    wanted[kCos] = true;
+    return inline_trig(ops, scratch, x, wanted)[kCos];
+}
 
 bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
     if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || inst.mask != ir::kNoValue) return false;

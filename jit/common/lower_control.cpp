@@ -85,7 +85,7 @@ void Lowering::lower_lighting(const ir::Inst& inst) {
     }
     Mask lit = region;
     if (inst.op == Opcode::Illuminate && inst.ops.size() == 3)
-        lit = ops_.mask_binary(MaskOp::And, in_light_cone(light, inst.ops[1], inst.ops[2], region),
+        lit = ops_.mask_binary(MaskOp::And, in_light_cone(light, inst.ops[1], inst.ops[2]),
                                has_region ? mask(inst.mask) : entry_mask());
     // light_dir is read on lit lanes only: when this is the light's one illuminate or solar,
     // run once (in no loop), no other lane's value needs keeping.

@@ -8,10 +8,12 @@
 #include "jit/common/lowering.h"
 
 #include "jit/common/group_layout.h"
+#include "jit/common/inline_trig.h"
 #include "jit/common/light_geometry_ops.h"
 #include "jit/common/light_ops.h"
 #include "jit/common/light_runtime.h"
 #include "jit/common/synthetic_builtins.h"
+#include "jit/interp/light_geometry.h"
 
 #include <cmath>
 #include <initializer_list>
@@ -106,19 +108,14 @@ std::vector<Vec> Lowering::solar_light_direction(const std::vector<Vec>& reflect
     return l;
 }
 
-Mask Lowering::in_light_cone(const std::vector<Vec>& dir, ir::ValueId axis, ir::ValueId angle, Mask lanes) {
+Mask Lowering::in_light_cone(const std::vector<Vec>& dir, ir::ValueId axis, ir::ValueId angle) {
     std::vector<Vec> a;
     for (int c = 0; c < 3; ++c) a.push_back(comp(axis, c));
-    if (regs(angle).is_const) {
-        LightGeometryOps m(ops_);
-        return m.in_cone(dir, m.normalize(a), ops_.broadcast(std::cos(regs(angle).constant[0])));
-    }
-    CallSite site;
-    site.callee = "$in_cone";
-    site.fn = cone_builtin();
-    const int32_t at = emit_synthetic(std::move(site), {{Kind::V3, dir}, {Kind::V3, a}, {Kind::F32, {comp(angle, 0)}}},
-                                      Kind::B, lanes);
-    return ops_.load_mask(at);
+    // interp::in_cone's cosine: at compile time when the angle is a constant, else inline.
+    LightGeometryOps m(ops_);
+    const Vec cos_angle = regs(angle).is_const ? ops_.broadcast(interp::cone_cosine(regs(angle).constant[0]))
+                                               : inline_cos(ops_, layout_.scratch, comp(angle, 0));
+    return m.in_cone(dir, m.normalize(a), cos_angle);
 }
 
 Mask Lowering::check_category(Ptr selector, uint32_t light, const std::string* known) {
@@ -237,7 +234,7 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
     if (inline_cone) {
         for (int c = 0; c < 3; ++c) unit_axis.push_back(comp(inst.ops[k], c));
         unit_axis = m.normalize(unit_axis);
-        cos_angle = ops_.broadcast(std::cos(regs(inst.ops[k + 1]).constant[0]));
+        cos_angle = ops_.broadcast(interp::cone_cosine(regs(inst.ops[k + 1]).constant[0]));
     }
 
     const SlotStorage* to_l = varying_v3(fn_, layout_, "L");
@@ -260,7 +257,7 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
         std::vector<Vec> L;
         for (int c = 0; c < 3; ++c) L.push_back(ops_.unary(UnaryOp::Neg, ops_.load(lp.base + ll.light_dir + c * lane)));
         if (inline_cone) on = ops_.mask_binary(MaskOp::And, on, m.in_cone(L, unit_axis, cos_angle));
-        else if (cone) on = ops_.mask_binary(MaskOp::And, on, in_light_cone(L, inst.ops[k], inst.ops[k + 1], on));
+        else if (cone) on = ops_.mask_binary(MaskOp::And, on, in_light_cone(L, inst.ops[k], inst.ops[k + 1]));
         ops_.branch_if_none(on, next);
 
         const SlotStorage* cl = light_v3(lp, "Cl");

@@ -90,11 +90,12 @@ private:
     // Light l's code on `region` at `position` (and R when it is part of the cache key).
     void run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection, Mask region);
     std::vector<Vec> reflection_for_lights();
-    // solar(axis, angle)'s L and illuminate's or illuminance's cone test: inline when the
-    // angle is a constant (light_geometry_ops.h), else the interpreter's formula on `lanes`.
+    // solar(axis, angle)'s L: inline when the angle is a constant (light_geometry_ops.h), else
+    // the interpreter's formula on `lanes`. The cone test of illuminate and illuminance:
+    // inline, with the angle's cosine computed at compile time when it is a constant.
     std::vector<Vec> solar_light_direction(const std::vector<Vec>& reflection, ir::ValueId axis, ir::ValueId angle,
                                            Mask lanes);
-    Mask in_light_cone(const std::vector<Vec>& dir, ir::ValueId axis, ir::ValueId angle, Mask lanes);
+    Mask in_light_cone(const std::vector<Vec>& dir, ir::ValueId axis, ir::ValueId angle);
     // Whether fn reads L, Cl or Ol only inside illuminance bodies.
     static bool light_values_read_in_bodies_only(const ir::Function& fn);
     // Whether light l matches the selector (uniform); `known`: its category when fixed.

@@ -21,13 +21,6 @@ interp::BuiltinFn<float> string_ne_builtin() {
     };
 }
 
-interp::BuiltinFn<float> cone_builtin() {
-    return [](C& c) {
-        for (uint32_t i = 0; i < c.width(); ++i)
-            c.result->b[i] = interp::in_cone(c.v(0, i), c.v(1, i), c.f(2, i));
-    };
-}
-
 interp::BuiltinFn<float> solar_builtin() {
     return [](C& c) {
         for (uint32_t i = 0; i < c.width(); ++i) c.result->set3(i, interp::solar_direction(c.v(0, i), c.v(1, i), c.f(2, i)));

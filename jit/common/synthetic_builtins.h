@@ -9,9 +9,6 @@ namespace sljit::jit {
 // (str a, str b) → b: a == b / a != b by content.
 interp::BuiltinFn<float> string_eq_builtin();
 interp::BuiltinFn<float> string_ne_builtin();
-// (v3 L, v3 axis, f32 angle) → b: whether L lies in the cone (light_geometry.h in_cone), as
-// the interpreter decides which lanes an illuminate cone lights.
-interp::BuiltinFn<float> cone_builtin();
 // (v3 R, v3 axis, f32 angle) → v3: solar(axis, angle)'s L for reflection direction R
 // (light_geometry.h solar_direction).
 interp::BuiltinFn<float> solar_builtin();

@@ -3,8 +3,10 @@
 #pragma once
 
 #include "runtime/ref/math.h"
+#include "runtime/ref/trig.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace sljit::interp {
 
@@ -17,9 +19,16 @@ ref::Vec3<T> reflection_direction(const ref::Vec3<T>& I, const ref::Vec3<T>& N,
     return ref::normalize(ref::reflect(I, nf));
 }
 
+// The cosine a cone test compares with: float takes sljit's own cos (runtime/ref/trig.h), which
+// the JIT computes inline when the angle is only known at run time; double the library's.
+template <typename T> T cone_cosine(T angle) {
+    if constexpr (std::is_same_v<T, float>) return ref::cos_f(angle);
+    else return std::cos(angle);
+}
+
 // Whether direction d is within `angle` radians of `axis` (both need not be unit length).
 template <typename T> bool in_cone(const ref::Vec3<T>& d, const ref::Vec3<T>& axis, T angle) {
-    return ref::dot(ref::normalize(d), ref::normalize(axis)) >= std::cos(angle);
+    return ref::dot(ref::normalize(d), ref::normalize(axis)) >= cone_cosine(angle);
 }
 
 // A unit vector perpendicular to unit a: a crossed with the coordinate axis a is least
