@@ -5,6 +5,9 @@
  */
 //! test run
 //! vars: Ci,Oi
+// At the centre (6, 3) the view looks straight along N: falloff 1, Oi 1, Ci the glow colour.
+//! at: 6,3 Oi = 1, 1, 1
+//! at: 6,3 Ci = 1, 0.8, 0.5
 surface glow(float attenuation = 2, Kg = 1; color glowcolor = color(1, 0.8, 0.5))
 {
     float falloff = normalize(N) . normalize(-I);

@@ -4,6 +4,8 @@
  * and a colour from a spline over it.
  */
 //! test run
+// At the centre (6, 3), c = -0.6 + 0i lies in the main cardioid: never escapes, so inside.
+//! at: 6,3 Ci = 0, 0, 0
 surface mandelbrot(float maxiter = 40, centerx = -0.6, centery = 0, scale = 2.5;
                    color inside = 0)
 {

@@ -5,6 +5,9 @@
  */
 //! test run
 //! vars: Ci,alpha
+// At the frame's centre (6, 3), u = v = 0.5: no vignette, the full flare 0.3 * flarecolor
+// times exposure 1.2, sepia of luminance 0.32688 (0.3498, 0.2419, 0.1406), to the power 1/2.2.
+//! at: 6,3 Ci = 0.620331, 0.524599, 0.409885 tol 1e-5
 imager vignette(float strength = 0.6, radius = 0.7, exposure = 1.2, gamma = 2.2, flare = 0.3;
                 color flarecolor = color(1, 0.9, 0.7);
                 string look = "sepia")
