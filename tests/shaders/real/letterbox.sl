@@ -7,12 +7,13 @@
 //! vars: Ci,alpha
 //! set: guidewidth=0.08
 // A lone run has no Format option, so the default 640x480 stands (aspect 4/3): 2.35 leaves
-// 0.567 of the height; the top
-// row (0, 0), v = 1/14, lies in the bar, away from both guides: bar colour, alpha 1.
+// 0.567 of the height; the top row (0, 0), v = 1/14, lies in the bar, away from both
+// guides: bar colour, alpha 1.
 //! at: 0,0 Ci = 0.02, 0.02, 0.03
 //! at: 0,0 alpha = 1
 imager letterbox(float aspect = 2.35, guides = 1, guidewidth = 0.004, safe = 0.9;
-                 color barcolor = color(0.02, 0.02, 0.03), guidecolor = color(1, 0.8, 0); string mode = "bars")
+                 color barcolor = color(0.02, 0.02, 0.03), guidecolor = color(1, 0.8, 0);
+                 string mode = "bars")
 {
     uniform float format[3] = { 640, 480, 1 };
     option("Format", format);
