@@ -3,6 +3,7 @@
 
 #include "frontend/preprocess/preprocess.h"
 
+#include <array>
 #include <charconv>
 #include <cstdlib>
 #include <optional>
@@ -30,32 +31,63 @@ const char* token_kind_name(TokenKind kind) {
 
 namespace {
 
-// Keyword lookup without hashing: most identifiers are rejected by their length and
-// first letter.
+// Keyword lookup without hashing: a word is compared only with the keywords that share
+// its first letter (at most four), found through a table by letter.
+struct Keyword {
+    std::string_view text;
+    TokenKind kind;
+};
+
+// Sorted by first letter.
+constexpr Keyword kKeywords[] = {
+    {"break", TokenKind::KwBreak},
+    {"color", TokenKind::KwColor},
+    {"continue", TokenKind::KwContinue},
+    {"displacement", TokenKind::KwDisplacement},
+    {"else", TokenKind::KwElse},
+    {"extern", TokenKind::KwExtern},
+    {"float", TokenKind::KwFloat},
+    {"for", TokenKind::KwFor},
+    {"if", TokenKind::KwIf},
+    {"illuminance", TokenKind::KwIlluminance},
+    {"illuminate", TokenKind::KwIlluminate},
+    {"imager", TokenKind::KwImager},
+    {"light", TokenKind::KwLight},
+    {"matrix", TokenKind::KwMatrix},
+    {"normal", TokenKind::KwNormal},
+    {"output", TokenKind::KwOutput},
+    {"point", TokenKind::KwPoint},
+    {"return", TokenKind::KwReturn},
+    {"solar", TokenKind::KwSolar},
+    {"string", TokenKind::KwString},
+    {"surface", TokenKind::KwSurface},
+    {"transformation", TokenKind::KwTransformation},
+    {"uniform", TokenKind::KwUniform},
+    {"varying", TokenKind::KwVarying},
+    {"vector", TokenKind::KwVector},
+    {"void", TokenKind::KwVoid},
+    {"volume", TokenKind::KwVolume},
+    {"while", TokenKind::KwWhile},
+};
+
+// kFirstWith[c - 'a'] .. kFirstWith[c - 'a' + 1]: the keywords starting with letter c.
+constexpr auto kFirstWith = [] {
+    std::array<uint8_t, 27> first{};
+    size_t k = 0;
+    for (int letter = 0; letter < 26; ++letter) {
+        first[letter] = static_cast<uint8_t>(k);
+        while (k < std::size(kKeywords) && kKeywords[k].text[0] == 'a' + letter) ++k;
+    }
+    first[26] = static_cast<uint8_t>(k);
+    return first;
+}();
+static_assert(kFirstWith[26] == std::size(kKeywords), "kKeywords must be sorted by first letter");
+
 TokenKind keyword_kind(std::string_view w) {
-    struct Keyword {
-        std::string_view text;
-        TokenKind kind;
-    };
-    static constexpr Keyword kKeywords[] = {
-        {"float", TokenKind::KwFloat},       {"point", TokenKind::KwPoint},
-        {"vector", TokenKind::KwVector},     {"normal", TokenKind::KwNormal},
-        {"color", TokenKind::KwColor},       {"string", TokenKind::KwString},
-        {"matrix", TokenKind::KwMatrix},     {"void", TokenKind::KwVoid},
-        {"uniform", TokenKind::KwUniform},   {"varying", TokenKind::KwVarying},
-        {"output", TokenKind::KwOutput},     {"extern", TokenKind::KwExtern},
-        {"surface", TokenKind::KwSurface},   {"displacement", TokenKind::KwDisplacement},
-        {"light", TokenKind::KwLight},       {"volume", TokenKind::KwVolume},
-        {"imager", TokenKind::KwImager},     {"transformation", TokenKind::KwTransformation},
-        {"if", TokenKind::KwIf},             {"else", TokenKind::KwElse},
-        {"while", TokenKind::KwWhile},       {"for", TokenKind::KwFor},
-        {"break", TokenKind::KwBreak},       {"continue", TokenKind::KwContinue},
-        {"return", TokenKind::KwReturn},     {"illuminance", TokenKind::KwIlluminance},
-        {"illuminate", TokenKind::KwIlluminate}, {"solar", TokenKind::KwSolar},
-    };
-    if (w.size() < 2 || w.size() > 14 || w[0] < 'b' || w[0] > 'w') return TokenKind::Identifier;
-    for (const Keyword& k : kKeywords)
-        if (k.text.size() == w.size() && k.text[0] == w[0] && k.text == w) return k.kind;
+    if (w.size() < 2 || w[0] < 'a' || w[0] > 'z') return TokenKind::Identifier;
+    int letter = w[0] - 'a';
+    for (size_t k = kFirstWith[letter]; k < kFirstWith[letter + 1]; ++k)
+        if (kKeywords[k].text == w) return kKeywords[k].kind;
     return TokenKind::Identifier;
 }
 
