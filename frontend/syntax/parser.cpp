@@ -258,6 +258,14 @@ std::unique_ptr<FunctionDecl> Parser::parse_function(ShaderKind shader, const Ty
     }
     fn->params = parse_formals();
     if (shader != ShaderKind::None) default_missing_shader_params(*fn);
+    if (shader == ShaderKind::None && at(TokenKind::Semicolon)) {
+        // A C habit; SL has no declarations without a body. Dropped, so nothing else
+        // (a missing return, a call binding to an empty body) is reported about it.
+        error_here("function prototypes are not part of SL: define \"" + fn->name +
+                   "\" before its first use");
+        next();
+        return nullptr;
+    }
     if (at(TokenKind::LBrace)) {
         fn->body = parse_block();
     } else {
@@ -278,7 +286,8 @@ TranslationUnit Parser::parse_unit() {
         } else if (at_type_keyword() || at(TokenKind::KwUniform) || at(TokenKind::KwVarying)) {
             TypeSpec spec = parse_type_spec();
             if (at(TokenKind::Identifier) && peek(1).kind == TokenKind::LParen) {
-                unit.definitions.push_back(parse_function(ShaderKind::None, &spec));
+                if (auto fn = parse_function(ShaderKind::None, &spec))
+                    unit.definitions.push_back(std::move(fn));
             } else {
                 error_here("only shaders and functions can be defined at file scope");
                 skip_definition();
@@ -293,7 +302,8 @@ TranslationUnit Parser::parse_unit() {
             next();
         } else if (at(TokenKind::Identifier) && peek(1).kind == TokenKind::LParen) {
             // RI Spec: the return type of a function definition is optional (void).
-            unit.definitions.push_back(parse_function(ShaderKind::None, nullptr));
+            if (auto fn = parse_function(ShaderKind::None, nullptr))
+                unit.definitions.push_back(std::move(fn));
         } else {
             error_here("expected a shader or function definition before " + describe(peek()));
             skip_definition();
@@ -572,6 +582,7 @@ StmtPtr Parser::parse_declaration() {
         if (spec.is_output || spec.is_extern)
             error_at(loc, "a function cannot be declared output or extern");
         s->function = parse_function(ShaderKind::None, &spec);
+        if (!s->function) return std::make_unique<Stmt>(StmtKind::Block, loc);
         return s;
     }
     auto s = std::make_unique<Stmt>(StmtKind::Decl, loc);
