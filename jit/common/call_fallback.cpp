@@ -73,6 +73,62 @@ void keep_warnings(RunState& st, std::vector<std::string>& warnings) {
         if (st.warned.insert(w).second) st.warnings.push_back(std::move(w));
 }
 
+// Whether a block may reuse the site's last results: a pure call whose arguments and result
+// are all uniform gives every block the same for the same arguments.
+bool memoizable(const ShaderProgram& p, const CallSite& site) {
+    if (!site.pure || site.random_site >= 0 || site.reads_globals || site.reads_shader || site.uniform_print ||
+        site.result.varying)
+        return false;
+    for (const CallArgument& a : site.args)
+        if ((a.is_slot ? p.fn.slots[a.slot].type : a.type).varying) return false;
+    return true;
+}
+
+// Bit for bit (-0 is not 0 to format(), NaN equals itself here).
+bool same_bits(const Value<float>& a, const Value<float>& b) {
+    return a.kind == b.kind && a.width == b.width && a.elems == b.elems && a.b == b.b && a.s == b.s &&
+           a.f.size() == b.f.size() && (a.f.empty() || std::memcmp(a.f.data(), b.f.data(), a.f.size() * 4) == 0);
+}
+
+bool same_args(const std::vector<Value<float>>& a, const std::vector<Value<float>>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t k = 0; k < a.size(); ++k)
+        if (!same_bits(a[k], b[k])) return false;
+    return true;
+}
+
+// The call's results into the frame: out arguments, then the result. Strings are interned
+// once per memo (the memo keeps the pointers) or per call.
+void write_outputs(uint8_t* frame, RunState& st, const CallSite& site, const std::vector<Value<float>>& outs,
+                   const Value<float>* result, RunState::CallMemo* memo) {
+    const ShaderProgram& p = *st.program;
+    const int width = p.layout.width;
+    if (memo && memo->out_strings.empty()) memo->out_strings.resize(site.args.size());
+    for (size_t k = 0; k < site.args.size(); ++k) {
+        const CallArgument& a = site.args[k];
+        if (!a.is_slot || !a.out) continue;
+        const SlotStorage& storage = p.layout.slots[a.slot];
+        if (outs[k].kind == ir::Kind::Str) {
+            for (uint32_t e = 0; e < outs[k].elems; ++e) {
+                const std::string* s = memo && e < memo->out_strings[k].size() ? memo->out_strings[k][e] : nullptr;
+                if (!s) s = intern(st, outs[k].s[e]);
+                if (memo && e >= memo->out_strings[k].size()) memo->out_strings[k].push_back(s);
+                store_pointer(frame + storage.offset + e * 8, s);
+            }
+        } else {
+            write_slot(outs[k], storage, width, frame);
+        }
+    }
+    if (!result) return;
+    if (result->kind == ir::Kind::Str) {
+        const std::string* s = memo && memo->result_string ? memo->result_string : intern(st, result->s[0]);
+        if (memo) memo->result_string = s;
+        store_pointer(frame + site.result_offset, s);
+    } else {
+        write_value(*result, width, frame + site.result_offset);
+    }
+}
+
 void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
     const ShaderProgram& p = *st.program;
     const CallSite& site = p.sites[site_index];
@@ -102,6 +158,19 @@ void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
         }
         c.args[k] = &args[k];
     }
+    // A pure uniform call with the last block's arguments: its last results.
+    const bool memo = any && memoizable(p, site);
+    if (memo) {
+        if (st.call_memos.size() < p.sites.size()) st.call_memos.resize(p.sites.size());
+        std::optional<RunState::CallMemo>& m = st.call_memos[site_index];
+        if (m && same_args(m->args, args)) {
+            write_outputs(frame, st, site, m->outs, site.result.is_void() ? nullptr : &m->result, &*m);
+            return;
+        }
+        m.reset();
+    }
+    std::vector<Value<float>> memo_args;
+    if (memo) memo_args = args;
     GroupOfOne group(p.fn, st.slot_values);
     if (site.reads_globals || site.reads_shader) {
         for (size_t s = 0; s < p.fn.slots.size(); ++s)
@@ -130,21 +199,16 @@ void run_call(uint8_t* frame, RunState& st, uint32_t site_index) {
         std::vector<uint32_t>& all = st.random_counts[size_t(site.random_site)];
         for (uint32_t i = 0; i < st.block_count; ++i) all[st.block_start + i] = counts[i];
     }
-    for (size_t k = 0; k < site.args.size(); ++k) {
-        const CallArgument& a = site.args[k];
-        if (!a.is_slot || !a.out) continue;
-        const SlotStorage& storage = p.layout.slots[a.slot];
-        if (args[k].kind == ir::Kind::Str) {
-            for (uint32_t e = 0; e < args[k].elems; ++e)
-                store_pointer(frame + storage.offset + e * 8, intern(st, args[k].s[e]));
-        } else {
-            write_slot(args[k], storage, width, frame);
-        }
+    if (!memo) {
+        write_outputs(frame, st, site, args, c.result, nullptr);
+        return;
     }
-    if (c.result) {
-        if (result.kind == ir::Kind::Str) store_pointer(frame + site.result_offset, intern(st, result.s[0]));
-        else write_value(result, width, frame + site.result_offset);
-    }
+    std::optional<RunState::CallMemo>& m = st.call_memos[site_index];
+    m.emplace();
+    m->args = std::move(memo_args);
+    m->outs = std::move(args);
+    if (c.result) m->result = std::move(result);
+    write_outputs(frame, st, site, m->outs, c.result ? &m->result : nullptr, &*m);
 }
 
 // The uniform matrix the site's built-in gives with the run's options and no arguments.

@@ -194,6 +194,11 @@ void Lowering::lower_call(const ir::Inst& inst) {
     site.reads_globals = reads_globals(inst.name);
     site.reads_shader = reads_shader(inst.name);
     if (auto r = random_sites_.find(&inst); r != random_sites_.end()) site.random_site = r->second;
+    // Queries of the run's options and the renderer write out arguments (CallSe) but change
+    // nothing else: as pure as a Call.
+    const bool query = inst.name.rfind("option.", 0) == 0 || inst.name.rfind("rendererinfo.", 0) == 0 ||
+                       inst.name.rfind("attribute.", 0) == 0 || inst.name.rfind("textureinfo.", 0) == 0;
+    site.pure = (inst.op == ir::Opcode::Call || query) && !(inst.imm & ir::kCallVarying);
     if (inst.name.rfind("printf.", 0) == 0) {
         site.uniform_print = true;
         for (ir::ValueId v : inst.ops) site.uniform_print = site.uniform_print && !regs(v).type.varying;

@@ -310,6 +310,7 @@ void Lowering::lower_equal(const ir::Inst& inst) {
         CallSite site;
         site.callee = ne ? "$string_ne" : "$string_eq";
         site.fn = ne ? string_ne_builtin() : string_eq_builtin();
+        site.pure = true;
         emit_fallback(inst, std::move(site));
         return;
     }

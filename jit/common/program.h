@@ -42,6 +42,9 @@ struct CallSite {
     // printf with only uniform arguments prints once per batch in the interpreter, which
     // runs every point at once: see call_fallback.cpp.
     bool uniform_print = false;
+    // A call without side effects whose result does not vary by lane (IR Call, no
+    // kCallVarying): with uniform arguments, a block may reuse the last block's results.
+    bool pure = false;
 };
 
 // A helper call made by a light's code inlined in the surface's: run `fn` with the light's

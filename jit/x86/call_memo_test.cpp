@@ -1,0 +1,56 @@
+// A pure call with uniform arguments reuses its last results when a block passes the same
+// arguments (call_fallback.cpp): the same results as the interpreter when the arguments
+// change from one execution of the site to the next, under varying control and with out
+// arguments and string results.
+#include "jit/x86/test_support.h"
+#include "tools/grid.h"
+
+namespace sljit::x86::testing {
+namespace {
+
+const char* const kShaders[] = {
+    // One site, four argument values in turn, in every block.
+    R"(surface memo_loop(float base = 2) {
+        uniform float k, total = 0;
+        for (k = 0; k < 4; k += 1) {
+            string label = format("%g", k * base);
+            if (label == "4") total += 10;
+            total += match("^[0-9]$", label);
+        }
+        Ci = color(total, s, t);
+    })",
+    // Under varying control: blocks whose lanes all skip the call, and blocks that run it.
+    R"(surface memo_masked(string name = "tile") {
+        float x = 0;
+        if (s > 0.6) {
+            string full = concat(name, format("%g", 3));
+            x = match("tile3", full) + 1;
+        }
+        Ci = color(x, t, 0);
+    })",
+    // Out arguments of the renderer queries, strings and arrays.
+    R"(surface memo_queries() {
+        string renderer = "";
+        uniform float known = rendererinfo("renderer", renderer);
+        uniform float format[2] = {0, 0};
+        uniform float has = option("Format", format);
+        Ci = color(known + has, format[0], (renderer == "") ? 1 : 2);
+    })",
+};
+
+class CallMemoTest : public ::testing::TestWithParam<Target> {};
+
+TEST_P(CallMemoTest, SameResultsAsTheInterpreter) {
+    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
+    const Batch batch = cli::make_grid<float>({37, 11});
+    for (const char* src : kShaders) {
+        ir::Function fn = compile_shader(src);
+        EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "") << src;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, CallMemoTest, ::testing::ValuesIn(kTargets),
+                         [](const auto& info) { return std::string(target_name(info.param)); });
+
+} // namespace
+} // namespace sljit::x86::testing
