@@ -104,6 +104,16 @@ public:
         for (int c = 0; c < 3; ++c) r[size_t(c)] = sel(keep, n[size_t(c)], o_.unary(UnaryOp::Neg, n[size_t(c)]));
         return r;
     }
+    // ref::refract: eta·I - (eta·(I·N) + √k)·N, and (0,0,0) where k = 1 - eta²(1 - (I·N)²) < 0.
+    V3 refract(const V3& i, const V3& n, Vec eta) {
+        Vec d = dot(i, n);
+        Vec kk = sub(k(1), mul(mul(eta, eta), sub(k(1), mul(d, d))));
+        Mask total = lt(kk, k(0));
+        Vec f = add(mul(eta, d), o_.unary(UnaryOp::Sqrt, kk)); // std::sqrt: NaN stays NaN
+        V3 r;
+        for (int c = 0; c < 3; ++c) r[size_t(c)] = sel(total, k(0), sub(mul(eta, i[size_t(c)]), mul(f, n[size_t(c)])));
+        return r;
+    }
     V3 reflect(const V3& i, const V3& n) {
         Vec kk = mul(k(2), dot(i, n));
         V3 r;
@@ -279,6 +289,7 @@ bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
         return one(m.length({m.sub(a[0], b[0]), m.sub(a[1], b[1]), m.sub(a[2], b[2])}));
     }
     if (name == "reflect.v.vv") return three(m.reflect(v(0), v(1)));
+    if (name == "refract.v.vvf") return three(m.refract(v(0), v(1), f(2)));
     if (name == "faceforward.v.vvv") return three(m.faceforward(v(0), v(1), v(2)));
     if (name == "faceforward.v.vv") {
         // Nref is the shader's Ng (its current value), or N itself when it has none.

@@ -48,6 +48,7 @@ const char* const kShaders[] = {
     "surface roots() { Ci = color(sqrt(s), inversesqrt(t), min(s, t, u)); Oi = color(max(s, t), length(P), distance(P, N)); }",
     "surface directions() { Ci = color normalize(P); Oi = color faceforward(N, I); }",
     "surface more_directions() { Ci = color reflect(I, N); Oi = color faceforward(N, I, P); }",
+    "surface refraction() { Ci = color refract(I, N, s); Oi = color refract(normalize(I), normalize(N), 1 / 1.5); }",
     "surface triples() { Ci = clamp(color(s, t, u), color(0), color(1)); Oi = mix(color(s), color(t), color(u, s, t)); }",
     // exp, log and log(x, base): overflow, underflow, denormals, ±inf, NaN; log's clamp of x ≤ 0.
     "surface explog() { Ci = color(exp(s), exp(-t), log(s)); Oi = color(log(t), log(s, t), exp(u * 0.01)); }",
