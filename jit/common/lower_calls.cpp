@@ -143,13 +143,16 @@ bool Lowering::lower_space_transform(const ir::Inst& inst) {
     return true;
 }
 
-// spline([basis,] value, knot…) with the knots as arguments (not an array slot): the value
-// and the knots are the kernel's block in call order (runtime/ABI.md "spline"). A basis must
-// be a constant the runtime knows; an unknown one warns at run time, so it stays a fallback.
+// spline([basis,] value, knot…), the knots as arguments or one array: the value and the knots
+// are the kernel's block in call order (runtime/ABI.md "spline"), an array's elements in
+// order. A basis must be a constant the runtime knows; an unknown one warns at run time, so
+// it stays a fallback.
 bool Lowering::lower_spline_kernel(const ir::Inst& inst) {
     const std::string& name = inst.name;
-    if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || !inst.has_result() || name.rfind("spline.", 0) != 0 ||
-        name.size() < 10 || name.back() != '_' || !rt::target_supported(kernel_target_))
+    const bool array = inst.slot_args.size() == 1 && !inst.slot_args[0].out;
+    if (inst.op != ir::Opcode::Call || (!inst.slot_args.empty() && !array) || !inst.has_result() ||
+        name.rfind("spline.", 0) != 0 || name.size() < 10 || (!array && name.back() != '_') ||
+        !rt::target_supported(kernel_target_))
         return false;
     const bool named = name[9] == 's'; // spline.R.s…: the basis comes first
     ref::SplineBasis basis = ref::kDefaultSplineBasis;
@@ -163,19 +166,35 @@ bool Lowering::lower_spline_kernel(const ir::Inst& inst) {
     const bool triple = inst.type.kind == Kind::V3;
     rt::SplineKernel kernel = rt::find_spline_kernel(kernel_target_, basis, triple, rt::Precision::Exact);
     const size_t first = named ? 1 : 0;
-    if (!kernel || inst.ops.size() < first + 2) return false;
+    if (!kernel || inst.ops.size() < first + (array ? 1 : 2)) return false;
     const int kc = triple ? 3 : 1;
+    size_t knots = inst.ops.size() - first - 1;
+    const SlotStorage* knot_array = nullptr;
+    if (array) {
+        const ir::SlotArg& sa = inst.slot_args[0];
+        if (inst.ops.size() != first + 1 || sa.pos != first + 1 || sa.slot >= fn_.slots.size()) return false;
+        const ir::Type& t = fn_.slots[sa.slot].type;
+        if (!t.is_array() || ir::component_count(t.kind) != kc) return false;
+        knot_array = &layout_.slots[sa.slot];
+        knots = knot_array->elems;
+    }
     for (size_t k = first + 1; k < inst.ops.size(); ++k)
         if (ir::component_count(regs(inst.ops[k]).kind) != kc) return false;
-    const size_t knots = inst.ops.size() - first - 1;
-    const int32_t in_bytes = int32_t((1 + knots * size_t(kc)) * size_t(layout_.lane_bytes()));
+    const int32_t lane = layout_.lane_bytes();
+    const int32_t in_bytes = int32_t((1 + knots * size_t(kc)) * size_t(lane));
     const int32_t out = (layout_.scratch + in_bytes + 63) & ~63;
-    if (uint32_t(out + kc * layout_.lane_bytes() - layout_.scratch) > layout_.scratch_bytes) return false;
+    if (uint32_t(out + kc * lane - layout_.scratch) > layout_.scratch_bytes) return false;
     int32_t at = layout_.scratch;
     for (size_t k = first; k < inst.ops.size(); ++k) {
         spill_value(inst.ops[k], regs(inst.ops[k]).type, at);
-        at += ir::component_count(regs(inst.ops[k]).kind) * layout_.lane_bytes();
+        at += ir::component_count(regs(inst.ops[k]).kind) * lane;
     }
+    if (knot_array)
+        for (uint32_t e = 0; e < knot_array->elems; ++e)
+            for (int c = 0; c < kc; ++c) {
+                ops_.store(at, ops_.load(knot_array->offset + int32_t(e * knot_array->elem_bytes) + c * lane));
+                at += lane;
+            }
     ops_.call_counted_kernel(kernel, layout_.scratch, out, uint32_t(knots));
     reload_result(inst, out);
     return true;
