@@ -114,6 +114,19 @@ public:
         for (int c = 0; c < 3; ++c) r[size_t(c)] = sel(total, k(0), sub(mul(eta, i[size_t(c)]), mul(f, n[size_t(c)])));
         return r;
     }
+    // ref::safe_div: 0 where b is 0.
+    Vec safe_div(Vec a, Vec b) { return sel(o_.compare(CmpOp::Eq, b, k(0)), k(0), div(a, b)); }
+    // ref::fresnel's Kr (Kt is 1 - Kr): 1 under total internal reflection (k < 0 or NaN).
+    Vec fresnel_kr(const V3& i, const V3& n, Vec eta) {
+        Vec c = min_nan_to_b(abs(dot(normalize(i), normalize(n))), k(1));
+        Vec e = abs(eta);
+        Vec kk = sub(k(1), mul(mul(e, e), sub(k(1), mul(c, c))));
+        Vec ct = o_.unary(UnaryOp::Sqrt, kk);
+        Vec rs = safe_div(sub(mul(e, c), ct), add(mul(e, c), ct));
+        Vec rp = safe_div(sub(c, mul(e, ct)), add(c, mul(e, ct)));
+        Vec kr = mul(k(0.5f), add(mul(rs, rs), mul(rp, rp)));
+        return sel(ge(kk, k(0)), kr, k(1));
+    }
     V3 reflect(const V3& i, const V3& n) {
         Vec kk = mul(k(2), dot(i, n));
         V3 r;
@@ -221,7 +234,46 @@ Vec inline_cos(VectorOps& ops, int32_t scratch, Vec x) {
     return inline_trig(ops, scratch, x, wanted)[kCos];
 }
 
+// fresnel(I, N, eta, Kr, Kt [, R, T]): the results stored to the out slots as a store does,
+// under the call's mask.
+bool Lowering::lower_fresnel(const ir::Inst& inst) {
+    const bool directions = inst.name == "fresnel.x.vnfffvv";
+    if (!ir::is_call(inst.op) || (inst.name != "fresnel.x.vnfff" && !directions) || inst.ops.size() != 3 ||
+        inst.slot_args.size() != (directions ? 4u : 2u))
+        return false;
+    std::vector<const ir::SlotArg*> outs(inst.slot_args.size(), nullptr);
+    for (const ir::SlotArg& a : inst.slot_args) {
+        const size_t k = size_t(a.pos) - 3;
+        if (a.pos < 3 || k >= outs.size() || !a.out || a.slot >= fn_.slots.size() || fn_.slots[a.slot].type.is_array() ||
+            fn_.slots[a.slot].type.kind != (k < 2 ? ir::Kind::F32 : ir::Kind::V3))
+            return false;
+        outs[k] = &a;
+    }
+    InlineMath m(ops_);
+    auto v = [&](size_t k) { return V3{comp(inst.ops[k], 0), comp(inst.ops[k], 1), comp(inst.ops[k], 2)}; };
+    const V3 i = v(0), n = v(1);
+    const Vec eta = comp(inst.ops[2], 0);
+    const Vec kr = m.fresnel_kr(i, n, eta);
+    std::vector<std::vector<Vec>> results{{kr}, {m.sub(m.k(1), kr)}};
+    if (directions) {
+        const V3 r = m.reflect(i, n), t = m.refract(i, n, eta);
+        results.push_back({r[0], r[1], r[2]});
+        results.push_back({t[0], t[1], t[2]});
+    }
+    for (size_t k = 0; k < outs.size(); ++k) {
+        const SlotStorage& st = layout_.slots[outs[k]->slot];
+        const Mask mk = store_mask(inst, fn_.slots[outs[k]->slot]);
+        for (int c = 0; c < st.comps; ++c) {
+            const int32_t at = st.offset + c * layout_.lane_bytes();
+            if (mk.valid()) ops_.store_masked(at, results[k][size_t(c)], mk);
+            else ops_.store(at, results[k][size_t(c)]);
+        }
+    }
+    return true;
+}
+
 bool Lowering::lower_inline_builtin(const ir::Inst& inst) {
+    if (lower_fresnel(inst)) return true;
     if (inst.op != ir::Opcode::Call || !inst.slot_args.empty() || inst.mask != ir::kNoValue) return false;
     const std::string& name = inst.name;
     const auto& o = inst.ops;

@@ -126,6 +126,7 @@ private:
     bool lower_filterstep_kernel(const ir::Inst& inst);
     // inline_builtins.cpp: true when the callee was emitted inline.
     bool lower_inline_builtin(const ir::Inst& inst);
+    bool lower_fresnel(const ir::Inst& inst);
 
     ShaderProgram& program_;
     const ir::Function& fn_;

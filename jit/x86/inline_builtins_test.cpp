@@ -48,6 +48,15 @@ const char* const kShaders[] = {
     "surface roots() { Ci = color(sqrt(s), inversesqrt(t), min(s, t, u)); Oi = color(max(s, t), length(P), distance(P, N)); }",
     "surface directions() { Ci = color normalize(P); Oi = color faceforward(N, I); }",
     "surface more_directions() { Ci = color reflect(I, N); Oi = color faceforward(N, I, P); }",
+    // fresnel's out arguments, unmasked and under a varying condition (only those lanes written).
+    R"(surface fresnels() {
+        float kr, kt, k2 = -1, t2 = -1;
+        vector R, T;
+        fresnel(I, N, s, kr, kt, R, T);
+        if (t > 0.5) fresnel(N, I, u, k2, t2);
+        Ci = color(kr, kt, k2) + color R;
+        Oi = color(T) * t2;
+    })",
     "surface refraction() { Ci = color refract(I, N, s); Oi = color refract(normalize(I), normalize(N), 1 / 1.5); }",
     "surface triples() { Ci = clamp(color(s, t, u), color(0), color(1)); Oi = mix(color(s), color(t), color(u, s, t)); }",
     // exp, log and log(x, base): overflow, underflow, denormals, ±inf, NaN; log's clamp of x ≤ 0.
