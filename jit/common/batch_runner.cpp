@@ -198,19 +198,31 @@ void read_inputs(const Inputs& in, int w, size_t start, uint32_t count, uint8_t*
 }
 
 #if defined(__x86_64__)
+// A prefetch of the line `bytes` past p, which may lie past the end of p's array: the
+// address is computed as an integer, so no pointer out of the array is formed.
+inline void prefetch_ahead(const float* p, size_t bytes) {
+    _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<uintptr_t>(p) + bytes), _MM_HINT_T0);
+}
+
 // A full block's inputs on x86 as one vector move per component, of the width of the JIT's
 // loads of those lanes: the baseline build's memcpy stores them in 16-byte pieces, and a
 // wider load of several smaller stores cannot be forwarded from them, so the block's first
-// loads would wait for the copies to reach the cache.
+// loads would wait for the copies to reach the cache. Each component's stream is prefetched
+// eight blocks ahead (a shader reads up to a dozen of them, more than the hardware
+// prefetchers follow well; past the end the prefetch is only a hint).
 __attribute__((target("avx2"))) void read_inputs_ymm(const Inputs& in, size_t start, uint8_t* frame) {
-    for (const ComponentCopy& c : in.varying)
+    for (const ComponentCopy& c : in.varying) {
+        prefetch_ahead(c.data + start, 8 * 32);
         _mm256_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm256_loadu_ps(c.data + start));
+    }
     for (const ComponentCopy& c : in.fixed)
         _mm256_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm256_loadu_ps(c.data));
 }
 __attribute__((target("avx512f"))) void read_inputs_zmm(const Inputs& in, size_t start, uint8_t* frame) {
-    for (const ComponentCopy& c : in.varying)
+    for (const ComponentCopy& c : in.varying) {
+        prefetch_ahead(c.data + start, 8 * 64);
         _mm512_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm512_loadu_ps(c.data + start));
+    }
     for (const ComponentCopy& c : in.fixed)
         _mm512_storeu_ps(reinterpret_cast<float*>(frame + c.offset), _mm512_loadu_ps(c.data));
 }
