@@ -23,14 +23,7 @@ constexpr double kLogMaxUlp = 0.83;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// The error of f in ULPs of the float binade of the exact (double) value; below the smallest
-// normal, in ULPs of the denormals.
-double ulp_error(float f, double exact) {
-    const double a = std::fabs(exact);
-    const double ulp = a < double(std::numeric_limits<float>::min()) ? std::ldexp(1.0, -149)
-                                                                     : std::ldexp(1.0, std::ilogb(float(a)) - 23);
-    return std::fabs(double(f) - exact) / ulp;
-}
+using test::ulp_error;
 
 struct WorstCase {
     double ulp = 0;

@@ -29,12 +29,7 @@ constexpr double kAtan2MaxUlp = 2.03;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
 
-double ulp_error(float f, double exact) {
-    const double a = std::fabs(exact);
-    const double ulp = a < double(std::numeric_limits<float>::min()) ? std::ldexp(1.0, -149)
-                                                                     : std::ldexp(1.0, std::ilogb(float(a)) - 23);
-    return std::fabs(double(f) - exact) / ulp;
-}
+using test::ulp_error;
 
 bool exhaustive() { return std::getenv("SLJIT_INVERSE_TRIG_EXHAUSTIVE") != nullptr; }
 

@@ -26,14 +26,7 @@ constexpr Bound kPowBounds[] = {{16, 1.35}, {40, 2.75}, {1e30, 5.3}};
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
 
-// The error in ULPs of the exact value's float binade (denormal ULPs below the normals).
-double ulp_error(float f, double exact) {
-    const double a = std::fabs(exact);
-    if (a > double(std::numeric_limits<float>::max())) return std::isinf(f) && (f > 0) == (exact > 0) ? 0 : 1e9;
-    const double ulp = a < double(std::numeric_limits<float>::min()) ? std::ldexp(1.0, -149)
-                                                                     : std::ldexp(1.0, std::ilogb(float(a)) - 23);
-    return std::fabs(double(f) - exact) / ulp;
-}
+using test::ulp_error;
 
 int pairs() {
     const char* n = std::getenv("SLJIT_POW_PAIRS");

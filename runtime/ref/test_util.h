@@ -39,6 +39,17 @@ inline std::mt19937 make_rng() {
     return std::mt19937(20240607u);
 }
 
+// The error of f in ULPs of the float binade of the exact (double) value; below the smallest
+// normal, in ULPs of the denormals. An exact value beyond the largest float is matched only
+// by the infinity of its sign.
+inline double ulp_error(float f, double exact) {
+    const double a = std::fabs(exact);
+    if (a > double(std::numeric_limits<float>::max())) return std::isinf(f) && (f > 0) == (exact > 0) ? 0 : 1e9;
+    const double ulp = a < double(std::numeric_limits<float>::min()) ? std::ldexp(1.0, -149)
+                                                                     : std::ldexp(1.0, std::ilogb(float(a)) - 23);
+    return std::fabs(double(f) - exact) / ulp;
+}
+
 // FNV-1a over the bits of floats, byte by byte: the tests that pin an algorithm's results
 // across platforms (trig_test, explog_test) hash them with this.
 struct BitHash {

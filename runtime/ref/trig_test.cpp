@@ -20,14 +20,7 @@ namespace {
 constexpr double kMaxUlp = 1.27;
 constexpr double kMaxTanUlp = 2.75;
 
-// The error of f in ULPs of the float binade of the exact (double) value.
-double ulp_error(float f, double exact) {
-    const double a = std::fabs(exact);
-    const double ulp = a < double(std::numeric_limits<float>::min())
-                           ? std::ldexp(1.0, -149)
-                           : std::ldexp(1.0, std::ilogb(float(a)) - 23);
-    return std::fabs(double(f) - exact) / ulp;
-}
+using test::ulp_error;
 
 struct WorstCase {
     double ulp = 0;
