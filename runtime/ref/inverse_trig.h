@@ -15,9 +15,9 @@
 //   (ref::safe_atan2), both infinite ±π/4 or ±3π/4, and the other signed zeros and
 //   infinities C's atan2 gives.
 //
-// Error against the double library (inverse_trig_test.cpp): asin 2.05 ULP (every float),
-// acos 1.14, atan 1.94 (every 509th float), atan2 2.03 (random pairs) — Cephes' single
-// precision polynomials are good to about 1.5 ULP themselves.
+// Error against the double library (inverse_trig_test.cpp, every float of each domain): asin
+// 2.05 ULP, acos 1.2, atan 2.09, atan2 2.35 over 10^7 random pairs. Cephes' single precision
+// polynomials are good to about 1.5 ULP themselves.
 #pragma once
 
 #include <limits>

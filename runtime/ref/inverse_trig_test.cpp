@@ -17,14 +17,14 @@
 namespace sljit::ref {
 namespace {
 
-// inverse_trig.h's bounds: the largest errors measured, asin over every float of its domain
-// (SLJIT_INVERSE_TRIG_EXHAUSTIVE=1: 2.0449 ULP at 0.8406), acos and atan over every 509th
-// float (1.1336 at 0.6428, 1.9372 at 0.4304), atan2 over 10^5 random pairs (2.0270); by
-// default every 509th float and 10^5 pairs.
+// inverse_trig.h's bounds: the largest errors measured over every float of each domain and
+// 10^7 random atan2 pairs (SLJIT_INVERSE_TRIG_EXHAUSTIVE=1): asin 2.0449 ULP at 0.8406, acos
+// 1.1937 at 0.6054, atan 2.0895 at 0.4360, atan2 2.3484. By default every 509th float and
+// 10^5 pairs.
 constexpr double kAsinMaxUlp = 2.05;
-constexpr double kAcosMaxUlp = 1.14;
-constexpr double kAtanMaxUlp = 1.94;
-constexpr double kAtan2MaxUlp = 2.03;
+constexpr double kAcosMaxUlp = 1.2;
+constexpr double kAtanMaxUlp = 2.09;
+constexpr double kAtan2MaxUlp = 2.35;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
