@@ -1,4 +1,4 @@
-// The SLEEF-based math kernels against runtime/ref/math.h's float functions (glibc inside),
+// The SLEEF-based math kernels against runtime/ref/math.h's float functions (glibc or sljit's own inside),
 // lane by lane in ULPs, and SL's edge-case rules exactly.
 #include "runtime/ref/math.h"
 #include "runtime/simd/test_util.h"
@@ -42,7 +42,12 @@ uint32_t bound(std::string_view callee, Precision p) {
     if (callee == "sqrt.f.f") return 0;
     if (callee == "inversesqrt.f.f") return fast ? 8 : 0;
     if (callee == "log.f.ff" || callee == "tan.f.f") return fast ? 7 : 3;
-    if (callee == "exp.f.f" || callee == "pow.f.ff") return 2; // 1.0-ULP SLEEF in both tiers
+    if (callee == "exp.f.f") return 2; // 1.0-ULP SLEEF in both tiers
+    // The reference's own asin, atan and atan2 (runtime/ref/inverse_trig.h) are within 2.1
+    // ULP (2.35 for atan2), its pow within 1.35 over these ranges (pow.h): one more.
+    if (callee == "pow.f.ff") return 3;
+    if (callee == "asin.f.f" || callee == "acos.f.f" || callee == "atan.f.f" || callee == "atan.f.ff")
+        return fast ? 6 : 3;
     return fast ? 5 : 2;
 }
 
