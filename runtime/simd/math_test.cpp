@@ -1,5 +1,5 @@
-// The SLEEF-based math kernels against runtime/ref/math.h's float functions (glibc or sljit's own inside),
-// lane by lane in ULPs, and SL's edge-case rules exactly.
+// The SLEEF-based math kernels against runtime/ref/math.h's float functions (glibc's or
+// sljit's own algorithms inside), lane by lane in ULPs, and SL's edge-case rules exactly.
 #include "runtime/ref/math.h"
 #include "runtime/simd/test_util.h"
 
