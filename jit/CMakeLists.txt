@@ -23,7 +23,7 @@ list(FILTER SLJIT_JIT_COMMON_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(sljit_jit_common STATIC ${SLJIT_JIT_COMMON_SOURCES})
 target_link_libraries(sljit_jit_common PUBLIC sljit_interp sljit_runtime_simd)
 
-# jit/x86: AVX2 and AVX-512 on asmjit's x86::Compiler.
+# jit/x86: AVX2 and AVX-512, recorded in asmjit's x86::Builder, our own register allocator.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     # tools/build_asmjit's optimised build of Debian's asmjit source comes first: Debian's
     # own libasmjit.a keeps asmjit's debug checks, 2.6x the time to compile a group.

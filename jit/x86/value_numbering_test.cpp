@@ -94,7 +94,7 @@ TEST(ValueNumbering, FramePlaceOutOfReachIsReloaded) {
     EXPECT_EQ(vn.slot(0, 32, ValueKind::Vec), std::nullopt);
 }
 
-// The emitter on a real Compiler, for each target (code generation needs no CPU support).
+// The emitter on a real Builder, for each target (code generation needs no CPU support).
 class X86OpsNumbering : public ::testing::TestWithParam<bool> {
 protected:
     X86OpsNumbering() {
@@ -103,7 +103,7 @@ protected:
         ops_.begin_function();
     }
     asmjit::CodeHolder code_;
-    asmjit::x86::Compiler cc_;
+    asmjit::x86::Builder cc_;
     X86Ops ops_{cc_, GetParam()};
 };
 

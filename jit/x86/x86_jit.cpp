@@ -1,5 +1,6 @@
 // Shader::compile and run: lay out the frame, lower the IR onto X86Ops inside one asmjit
-// Compiler (an initializer function and a body function), finalize into executable memory.
+// Builder (an initializer function and a body function, each register-allocated as it
+// ends), encode into executable memory.
 #include "jit/x86/x86_jit.h"
 
 #include "jit/common/batch_runner.h"
@@ -36,11 +37,11 @@ public:
     std::vector<std::string> messages;
 };
 
-// A CodeHolder and a Compiler for one compile, kept per thread between compiles: asmjit's
+// A CodeHolder and a Builder for one compile, kept per thread between compiles: asmjit's
 // zones keep their memory blocks when they are reset softly (as detaching does), so a
 // compile does not allocate, fault in and free them again. A nested compile on the same
 // thread gets a fresh pair. Nothing of a compile survives into the next: the reset detaches
-// the Compiler (its nodes, virtual registers and error handler go) and drops the code.
+// the Builder (its nodes and error handler go) and drops the code.
 class CompilerLease {
 public:
     CompilerLease(const asmjit::Environment& environment, asmjit::ErrorHandler* errors)
@@ -57,12 +58,12 @@ public:
     CompilerLease& operator=(const CompilerLease&) = delete;
 
     asmjit::CodeHolder& code() { return pair_->code; }
-    asmjit::x86::Compiler& compiler() { return pair_->cc; }
+    asmjit::x86::Builder& builder() { return pair_->cc; }
 
 private:
     struct Pair {
         asmjit::CodeHolder code;
-        asmjit::x86::Compiler cc;
+        asmjit::x86::Builder cc;
     };
     static thread_local std::unique_ptr<Pair> idle_;
     std::unique_ptr<Pair> pair_;
@@ -171,7 +172,7 @@ std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const ParamMap* pa
     ErrorCollector collector;
     CompilerLease lease(runtime().environment(), &collector);
     asmjit::CodeHolder& code = lease.code();
-    asmjit::x86::Compiler& cc = lease.compiler();
+    asmjit::x86::Builder& cc = lease.builder();
     X86Ops ops(cc, t == Target::Avx512);
     const rt::Target kernels = t == Target::Avx512 ? rt::Target::Avx512 : rt::Target::Avx2;
     jit::Lowering lowering(program, ops, kernels, options.approximate_math);
@@ -190,6 +191,7 @@ std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const ParamMap* pa
     }
     if (errors.size() > first_error) return nullptr;
     program.io = jit::plan_block_io(program);
+    ops.finish();
     cc.finalize();
     for (const std::string& m : collector.messages) errors.push_back("@" + fn.name + ": asmjit: " + m);
     if (!collector.messages.empty()) return nullptr;

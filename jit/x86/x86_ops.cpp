@@ -10,45 +10,63 @@ namespace sljit::x86 {
 using namespace asmjit;
 using namespace asmjit::x86;
 
+// Each function: its label, then (inserted when it ends, once the allocator knows the stack
+// it needs) the prologue.
 void X86Ops::begin_function() {
-    FuncNode* f = cc_.addFunc(FuncSignatureT<void, void*, void*>(CallConvId::kHost));
-    f->frame().setAvxEnabled();
-    if (avx512_) f->frame().setAvx512Enabled();
-    f->frame().setAvxCleanup(); // vzeroupper before returning to C++
-    functions_.push_back(f->label());
-    func_nodes_.push_back(f);
-    frame_ = cc_.newIntPtr("frame");
-    state_ = cc_.newIntPtr("state");
-    f->setArg(0, frame_);
-    f->setArg(1, state_);
+    const Label entry = cc_.newLabel();
+    functions_.push_back(entry);
+    cc_.bind(entry);
+    function_start_ = cc_.cursor();
+    scratch_bytes_ = 0;
     exit_ = new_label();
     vn_.forget_all(); // the registers of the function before are not this one's
 }
 
-int X86Ops::stack_bytes() const {
-    int bytes = 0;
-    for (const FuncNode* f : func_nodes_) bytes += int(f->frame().localStackSize());
-    return bytes;
-}
-
 void X86Ops::end_function() {
     bind(exit_);
+    emit_epilogue();
+    const uint32_t stack = ra_.allocate(cc_, function_start_, scratch_bytes_);
+    cc_.setCursor(function_start_);
+    emit_prologue(stack);
+    cc_.setCursor(cc_.lastNode());
+    stack_bytes_ += int(stack);
+}
+
+void X86Ops::finish() {
+    if (constants_label_.isValid()) cc_.embedConstPool(constants_label_, constants_);
+}
+
+// SysV: rbx, rbp and r12-r15 are the caller's. rbp keeps the entry rsp, so rsp can be
+// aligned to 64 for the spill slots (and stays 16-aligned for calls).
+void X86Ops::emit_prologue(uint32_t stack_bytes) {
+    cc_.push(rbp);
+    cc_.mov(rbp, rsp);
+    for (const Gp& r : {rbx, r12, r13, r14, r15}) cc_.push(r);
+    if (stack_bytes) cc_.sub(rsp, stack_bytes);
+    cc_.and_(rsp, -64);
+    cc_.mov(frame_, rdi);
+    cc_.mov(state_, rsi);
+}
+
+void X86Ops::emit_epilogue() {
+    cc_.lea(rsp, ptr(rbp, -40));
+    for (const Gp& r : {r15, r14, r13, r12, rbx}) cc_.pop(r);
+    cc_.pop(rbp);
+    cc_.vzeroupper(); // no dirty upper halves into C++ (SSE code would pay for them)
     cc_.ret();
-    cc_.endFunc();
 }
 
-// Named: asmjit formats a generic name ("%17") for each unnamed register with snprintf,
-// a tenth of the time the emitter spent creating registers.
-X86Ops::Vec X86Ops::new_vec() {
-    Vec v;
-    cc_._newReg(&v, avx512_ ? TypeId::kFloat32x16 : TypeId::kFloat32x8, "v");
-    return v;
+Mem X86Ops::constant(const void* data, size_t bytes) {
+    if (!constants_label_.isValid()) constants_label_ = cc_.newLabel();
+    size_t offset = 0;
+    constants_.add(data, bytes, offset);
+    return ptr(constants_label_, int32_t(offset));
 }
 
-X86Ops::KReg X86Ops::new_k() {
-    KReg k;
-    cc_._newReg(&k, TypeId::kMask16, "k");
-    return k;
+Mem X86Ops::stack_block(uint32_t bytes) {
+    const uint32_t at = scratch_bytes_;
+    scratch_bytes_ += (bytes + 63u) & ~63u;
+    return ptr(rsp, int32_t(at));
 }
 
 jit::Vec X86Ops::add(Vec v) {
@@ -128,8 +146,7 @@ jit::Vec X86Ops::broadcast(float x) {
     if (x == 0.0f && !std::signbit(x)) {
         cc_.vxorps(v, v, v);
     } else {
-        Mem c = cc_.newConst(ConstPoolScope::kLocal, &x, 4);
-        cc_.vbroadcastss(v, c);
+        cc_.vbroadcastss(v, constant(&x, 4));
     }
     return remember(key, add(v));
 }
@@ -219,7 +236,7 @@ void X86Ops::store_mask_masked(int32_t offset, jit::Mask v, jit::Mask m) {
 
 jit::Ptr X86Ops::load_ptr(int32_t offset) {
     if (auto known = vn_.slot(offset, 8, ValueKind::Ptr)) return jit::Ptr{*known};
-    Gp p = cc_.newIntPtr();
+    Gp p = new_gp();
     cc_.mov(p, qword_ptr(frame_, offset));
     const jit::Ptr loaded = add_ptr(p);
     vn_.loaded(offset, 8, ValueKind::Ptr, loaded.id);
@@ -235,7 +252,7 @@ jit::Ptr X86Ops::const_ptr(const void* p) {
     const uint64_t bits = reinterpret_cast<uintptr_t>(p);
     const OpKey key{op_code(Family::ConstPtr), uint32_t(bits), uint32_t(bits >> 32)};
     if (auto hit = vn_.find(key)) return jit::Ptr{*hit};
-    Gp g = cc_.newIntPtr();
+    Gp g = new_gp();
     cc_.mov(g, imm(p));
     return remember(key, add_ptr(g));
 }
@@ -259,7 +276,7 @@ void X86Ops::branch_if_none(jit::Mask m, jit::Label l) {
 }
 
 jit::Counter X86Ops::new_counter() {
-    counters_.push_back(cc_.newUInt64());
+    counters_.push_back(new_gp());
     return jit::Counter{uint32_t(counters_.size() - 1)};
 }
 
@@ -272,39 +289,34 @@ void X86Ops::counter_step(jit::Counter c, int32_t limit_offset, jit::Label excee
     cc_.ja(labels_[exceeded.id]);
 }
 
-// Calls read and write the frame, and clobber every vector register: a value kept across
-// one would be spilled for the whole function, so nothing before a call is reused after it.
+// Calls read and write the frame, and clobber every vector register: nothing before a call
+// is reused after it (what is, the allocator stores before the call and reloads).
+void X86Ops::call(const void* fn) {
+    cc_.mov(rax, imm(fn));
+    cc_.call(rax);
+}
+
 void X86Ops::call_helper(jit::HelperFn fn, uint32_t site) {
     vn_.forget_all();
-    InvokeNode* call;
-    cc_.invoke(&call, imm(reinterpret_cast<void*>(fn)), FuncSignatureT<void, void*, void*, uint32_t>(CallConvId::kHost));
-    call->setArg(0, frame_);
-    call->setArg(1, state_);
-    call->setArg(2, imm(site));
+    cc_.mov(rdi, frame_);
+    cc_.mov(rsi, state_);
+    cc_.mov(edx, site);
+    call(reinterpret_cast<const void*>(fn));
 }
 
 void X86Ops::call_kernel(jit::KernelFn fn, int32_t in, int32_t out) {
     vn_.forget_all();
-    Gp a = cc_.newIntPtr(), b = cc_.newIntPtr();
-    cc_.lea(a, ptr(frame_, in));
-    cc_.lea(b, ptr(frame_, out));
-    InvokeNode* call;
-    cc_.invoke(&call, imm(reinterpret_cast<void*>(fn)), FuncSignatureT<void, const float*, float*>(CallConvId::kHost));
-    call->setArg(0, a);
-    call->setArg(1, b);
+    cc_.lea(rdi, ptr(frame_, in));
+    cc_.lea(rsi, ptr(frame_, out));
+    call(reinterpret_cast<const void*>(fn));
 }
 
 void X86Ops::call_counted_kernel(jit::CountedKernelFn fn, int32_t in, int32_t out, uint32_t count) {
     vn_.forget_all();
-    Gp a = cc_.newIntPtr(), b = cc_.newIntPtr();
-    cc_.lea(a, ptr(frame_, in));
-    cc_.lea(b, ptr(frame_, out));
-    InvokeNode* call;
-    cc_.invoke(&call, imm(reinterpret_cast<void*>(fn)),
-               FuncSignatureT<void, const float*, float*, uint32_t>(CallConvId::kHost));
-    call->setArg(0, a);
-    call->setArg(1, b);
-    call->setArg(2, imm(count));
+    cc_.lea(rdi, ptr(frame_, in));
+    cc_.lea(rsi, ptr(frame_, out));
+    cc_.mov(edx, count);
+    call(reinterpret_cast<const void*>(fn));
 }
 
 } // namespace sljit::x86

@@ -1,10 +1,11 @@
-// The x86-64 emitter of the vector ops (jit/common/vector_ops.h) on asmjit's x86::Compiler,
-// whose register allocator places the virtual registers: AVX2 with 8-lane ymm and ymm lane
-// masks, AVX-512 with 16-lane zmm and k-register masks. Pure ops and frame loads go through
+// The x86-64 emitter of the vector ops (jit/common/vector_ops.h): records each function in an
+// asmjit x86::Builder with virtual registers, which reg_alloc.h places when the function ends:
+// AVX2 with 8-lane ymm and ymm lane masks, AVX-512 with 16-lane zmm and k-register masks. Pure ops and frame loads go through
 // local value numbering (value_numbering.h): straight-line code computes each value once.
 #pragma once
 
 #include "jit/common/vector_ops.h"
+#include "jit/x86/reg_alloc.h"
 #include "jit/x86/value_numbering.h"
 
 #include <asmjit/x86.h>
@@ -15,14 +16,15 @@ namespace sljit::x86 {
 
 class X86Ops final : public jit::VectorOps {
 public:
-    X86Ops(asmjit::x86::Compiler& cc, bool avx512) : cc_(cc), avx512_(avx512) {}
+    X86Ops(asmjit::x86::Builder& cc, bool avx512) : cc_(cc), avx512_(avx512), ra_(avx512) {}
 
     int width() const override { return avx512_ ? 16 : 8; }
     // The entry label of each function begun so far, in order.
     const std::vector<asmjit::Label>& function_labels() const { return functions_; }
-    // After finalize: the stack bytes the functions use (the allocator's spill slots and
-    // the scatter blocks).
-    int stack_bytes() const;
+    // The stack bytes the functions ended so far use (spill slots and scatter blocks).
+    int stack_bytes() const { return stack_bytes_; }
+    // After the last function: the constants they load go after the code.
+    void finish();
     // Ops and frame loads that value numbering replaced by an earlier value.
     uint32_t reused_values() const { return vn_.reuses(); }
 
@@ -95,8 +97,16 @@ private:
     // the longer live range costs spills (measured in jit/x86/README.md).
     static constexpr uint32_t kReuseWindow = 32;
 
-    Vec new_vec();
-    KReg new_k();
+    Vec new_vec() { return ra_.new_vec(); }
+    KReg new_k() { return ra_.new_k(); }
+    Gp new_gp() { return ra_.new_gp(); }
+    // Bytes in the constant pool, embedded after the code by finish().
+    Mem constant(const void* data, size_t bytes);
+    // A block of the function's own stack (below the spill slots), 64-byte aligned.
+    Mem stack_block(uint32_t bytes);
+    void emit_prologue(uint32_t stack_bytes);
+    void emit_epilogue();
+    void call(const void* fn);
     jit::Vec add(Vec v);
     jit::Mask add_vmask(Vec v); // AVX2: a ymm of 0 / ~0 lanes
     jit::Mask add_kmask(KReg k); // AVX-512
@@ -130,12 +140,19 @@ private:
     Vec blend_k(KReg k, Vec if_set, Vec if_clear); // AVX-512: per lane k ? if_set : if_clear
     jit::Mask mask_from_flag(asmjit::x86::CondCode cc); // uniform: every lane = the flag
 
-    asmjit::x86::Compiler& cc_;
+    asmjit::x86::Builder& cc_;
     bool avx512_;
-    Gp frame_, state_;
+    RegAlloc ra_;
+    // The two arguments of every function, kept where calls preserve them.
+    Gp frame_ = asmjit::x86::rbx, state_ = asmjit::x86::r12;
     jit::Label exit_;
     std::vector<asmjit::Label> functions_;
-    std::vector<asmjit::FuncNode*> func_nodes_;
+    asmjit::BaseNode* function_start_ = nullptr; // the current function's label
+    uint32_t scratch_bytes_ = 0;                 // its stack blocks
+    int stack_bytes_ = 0;
+    asmjit::Zone const_zone_{1024};
+    asmjit::ConstPool constants_{&const_zone_};
+    asmjit::Label constants_label_;
     std::vector<Vec> vecs_;
     std::vector<Vec> vmasks_;
     std::vector<KReg> kmasks_;

@@ -19,13 +19,13 @@ jit::Vec X86Ops::elem_offsets(jit::Vec index, uint32_t count, uint32_t elem_byte
     cc_.vminps(clamped, vec(positive), vec(broadcast(float(count - 1))));
     Vec i = new_vec();
     cc_.vcvttps2dq(i, clamped);
-    Mem stride = cc_.newConst(ConstPoolScope::kLocal, &elem_bytes, 4);
+    Mem stride = constant(&elem_bytes, 4);
     Vec s = new_vec();
     cc_.vpbroadcastd(s, stride);
     cc_.vpmulld(i, i, s);
     int32_t lanes[16];
     for (int l = 0; l < 16; ++l) lanes[l] = l * 4;
-    Mem lane_offsets = cc_.newConst(ConstPoolScope::kLocal, lanes, size_t(width()) * 4);
+    Mem lane_offsets = constant(lanes, size_t(width()) * 4);
     cc_.vpaddd(i, i, lane_offsets);
     return remember(key, add(i));
 }
@@ -56,15 +56,16 @@ void X86Ops::scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) {
         return;
     }
     const int w = width();
-    Mem block = cc_.newStack(uint32_t(w) * 4 * 3, 32);
+    Mem block = stack_block(uint32_t(w) * 4 * 3);
     Mem offs = block, vals = block, lanes = block;
     vals.addOffset(w * 4);
     lanes.addOffset(w * 8);
     cc_.vmovups(offs, vec(offsets));
     cc_.vmovups(vals, vec(v));
     if (m.valid()) cc_.vmovups(lanes, vmask(m));
-    Gp off = cc_.newUInt64(), x = cc_.newUInt32();
     for (int l = 0; l < w; ++l) {
+        // Fresh registers per lane: each stays inside its stretch between the skip labels.
+        Gp off = new_gp(), x = new_gp().r32();
         Label skip = cc_.newLabel();
         if (m.valid()) {
             Mem lane = lanes;
@@ -88,15 +89,15 @@ void X86Ops::scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) {
 
 // Pointer arrays are uniform: lane 0's offset, which has no lane term, selects the element.
 jit::Ptr X86Ops::load_ptr_indexed(int32_t base, jit::Vec offsets) {
-    Gp off = cc_.newUInt64();
+    Gp off = new_gp();
     cc_.vmovd(off.r32(), vec(offsets).xmm());
-    Gp p = cc_.newIntPtr();
+    Gp p = new_gp();
     cc_.mov(p, qword_ptr(frame_, off, 0, base));
     return add_ptr(p);
 }
 
 void X86Ops::store_ptr_indexed(int32_t base, jit::Vec offsets, jit::Ptr p) {
-    Gp off = cc_.newUInt64();
+    Gp off = new_gp();
     cc_.vmovd(off.r32(), vec(offsets).xmm());
     cc_.mov(qword_ptr(frame_, off, 0, base), gp(p));
     vn_.frame_clobbered();

@@ -79,7 +79,7 @@ jit::Mask X86Ops::mask_select(jit::Mask c, jit::Mask a, jit::Mask b) {
 }
 
 X86Ops::Gp X86Ops::mask_bits(jit::Mask m) {
-    Gp g = cc_.newUInt32();
+    Gp g = new_gp().r32();
     if (avx512_) cc_.kmovw(g, kmask(m));
     else cc_.vmovmskps(g, vmask(m));
     return g;
@@ -87,9 +87,9 @@ X86Ops::Gp X86Ops::mask_bits(jit::Mask m) {
 
 // Every lane set to the flag `cond` (after a test): 0 or ~0 in a register, then broadcast.
 jit::Mask X86Ops::mask_from_flag(CondCode cond) {
-    Gp g = cc_.newUInt32();
+    Gp g = new_gp().r32();
     cc_.mov(g, 0);
-    Gp one = cc_.newUInt32();
+    Gp one = new_gp().r32();
     cc_.mov(one, -1);
     cc_.cmov(cond, g, one);
     if (avx512_) {
@@ -127,7 +127,7 @@ jit::Ptr X86Ops::ptr_select(jit::Mask uniform_cond, jit::Ptr a, jit::Ptr b) {
     const OpKey key{op_code(Family::PtrSelect), uniform_cond.id, a.id, b.id};
     if (auto hit = vn_.find(key)) return jit::Ptr{*hit};
     Gp bits = mask_bits(uniform_cond);
-    Gp d = cc_.newIntPtr();
+    Gp d = new_gp();
     cc_.mov(d, gp(b));
     cc_.test(bits, 1);
     cc_.cmov(CondCode::kNZ, d, gp(a));

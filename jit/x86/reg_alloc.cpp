@@ -1,0 +1,344 @@
+// RegAlloc: scan a function's nodes, find each value's next reads backwards, then assign
+// registers forwards with Belady eviction and stack homes (reg_alloc.h says why this is enough).
+#include "jit/x86/reg_alloc.h"
+
+#include "jit/x86/operand_access.h"
+
+#include <algorithm>
+
+namespace sljit::x86 {
+
+using namespace asmjit;
+
+namespace {
+
+constexpr uint8_t kMemBase = 8;
+constexpr uint8_t kMemIndex = 16;
+constexpr uint8_t kExtra = 31;
+
+// The general registers handed out, and those of them a call clobbers (SysV).
+constexpr uint32_t kGpAllocatable = 0xef00u; // r8-r11, r13-r15
+constexpr uint32_t kGpCallerSaved = 0x0f00u; // r8-r11
+constexpr uint32_t kKAllocatable = 0xfeu;    // k1-k7
+
+size_t index_of(RegClass c) { return size_t(c); }
+
+} // namespace
+
+uint32_t RegAlloc::new_vreg(RegClass cls) {
+    VregState s;
+    s.cls = cls;
+    vregs_.push_back(s);
+    return Operand::indexToVirtId(uint32_t(vregs_.size() - 1));
+}
+
+asmjit::x86::Vec RegAlloc::new_vec() {
+    const uint32_t id = new_vreg(RegClass::Vec);
+    return avx512_ ? asmjit::x86::Vec(asmjit::x86::Zmm(id)) : asmjit::x86::Vec(asmjit::x86::Ymm(id));
+}
+
+asmjit::x86::KReg RegAlloc::new_k() { return asmjit::x86::KReg(new_vreg(RegClass::K)); }
+
+asmjit::x86::Gp RegAlloc::new_gp() { return asmjit::x86::Gpq(new_vreg(RegClass::Gp)); }
+
+void RegAlloc::add_ref(uint32_t pos, uint32_t vreg, uint8_t where, uint8_t access) {
+    Inst& inst = insts_[pos];
+    refs_.push_back(Ref{vreg, where});
+    ++inst.ref_count;
+    for (uint32_t u = inst.first_use; u < inst.first_use + inst.use_count; ++u) {
+        if (uses_[u].vreg != vreg) continue;
+        uses_[u].access |= access;
+        return;
+    }
+    uses_.push_back(Use{vreg, access, kNever, -1});
+    ++inst.use_count;
+}
+
+// The instructions in order, with the virtual registers each names and how.
+void RegAlloc::scan(BaseNode* first, BaseNode* last) {
+    for (BaseNode* node = first; node; node = node->next()) {
+        if (node->isLabel()) {
+            insts_.push_back(Inst{node, Kind::Label, 0, 0, 0, 0});
+        } else if (node->isInst()) {
+            InstNode* in = node->as<InstNode>();
+            const InstId id = in->id();
+            Kind kind = Kind::Plain;
+            if (id == asmjit::x86::Inst::kIdJmp || id == asmjit::x86::Inst::kIdRet) kind = Kind::Jump;
+            else if (id == asmjit::x86::Inst::kIdCall) kind = Kind::Call;
+            else if (in->opCount() == 1 && in->op(0).isLabel()) kind = Kind::Branch;
+            const uint32_t pos = uint32_t(insts_.size());
+            insts_.push_back(Inst{node, kind, uint32_t(uses_.size()), 0, uint32_t(refs_.size()), 0});
+            const bool zeroing = is_zeroing_idiom(*in);
+            for (uint32_t i = 0; i < in->opCount(); ++i) {
+                const Operand& op = in->op(i);
+                if (op.isReg()) {
+                    const uint32_t vid = op.as<BaseReg>().id();
+                    if (!Operand::isVirtId(vid)) continue;
+                    add_ref(pos, Operand::virtIdToIndex(vid), uint8_t(i), zeroing ? kWrite : operand_access(*in, i));
+                } else if (op.isMem()) {
+                    const asmjit::x86::Mem& m = op.as<asmjit::x86::Mem>();
+                    if (m.hasBaseReg() && Operand::isVirtId(m.baseId()))
+                        add_ref(pos, Operand::virtIdToIndex(m.baseId()), uint8_t(kMemBase + i), kRead);
+                    if (m.hasIndexReg() && Operand::isVirtId(m.indexId()))
+                        add_ref(pos, Operand::virtIdToIndex(m.indexId()), uint8_t(kMemIndex + i), kRead);
+                }
+            }
+            if (in->hasExtraReg() && Operand::isVirtId(in->extraReg().id()))
+                add_ref(pos, Operand::virtIdToIndex(in->extraReg().id()), kExtra, extra_access(*in));
+        }
+        if (node == last) break;
+    }
+}
+
+// Backwards: each use learns where its value is read next; a write ends the value before it.
+void RegAlloc::compute_next_reads() {
+    scratch_.assign(vregs_.size(), kNever);
+    for (uint32_t pos = uint32_t(insts_.size()); pos-- > 0;) {
+        const Inst& inst = insts_[pos];
+        for (uint32_t u = inst.first_use; u < inst.first_use + inst.use_count; ++u) {
+            Use& use = uses_[u];
+            use.next_read = scratch_[use.vreg];
+            scratch_[use.vreg] = (use.access & kRead) ? pos : kNever;
+        }
+    }
+}
+
+// Regions are split by labels and jumps. A value is local when all its uses are in one
+// region and the first writes it; everything else is global.
+void RegAlloc::classify() {
+    uint32_t region = 0;
+    for (const Inst& inst : insts_) {
+        if (inst.kind == Kind::Label) ++region;
+        for (uint32_t u = inst.first_use; u < inst.first_use + inst.use_count; ++u) {
+            VregState& v = vregs_[uses_[u].vreg];
+            if (!v.seen) {
+                v.seen = true;
+                v.region = region;
+                if (uses_[u].access & kRead) v.global = true;
+            } else if (v.region != region) {
+                v.global = true;
+            }
+        }
+        if (inst.kind == Kind::Jump) ++region;
+    }
+}
+
+uint32_t RegAlloc::allocate(asmjit::x86::Builder& b, BaseNode* first, uint32_t scratch_bytes) {
+    insts_.clear();
+    uses_.clear();
+    refs_.clear();
+    std::fill(&occupant_[0][0], &occupant_[0][0] + 3 * 32, 0);
+    stack_top_ = (scratch_bytes + 63u) & ~63u;
+    scan(first->next(), b.lastNode());
+    compute_next_reads();
+    classify();
+    run(b);
+    const uint32_t bytes = stack_top_ > scratch_bytes ? stack_top_ : scratch_bytes;
+    vregs_.clear();
+    return bytes;
+}
+
+void RegAlloc::run(asmjit::x86::Builder& b) {
+    for (const Inst& inst : insts_) {
+        switch (inst.kind) {
+        case Kind::Label:
+            flush_globals(b, inst.node);
+            release_all();
+            break;
+        case Kind::Jump:
+            flush_globals(b, inst.node);
+            release_all();
+            break;
+        case Kind::Branch: flush_globals(b, inst.node); break;
+        case Kind::Call: spill_across_call(b, inst.node); break;
+        case Kind::Plain: allocate_inst(b, inst); break;
+        }
+    }
+}
+
+bool RegAlloc::needed_later(uint32_t vreg) const {
+    const VregState& v = vregs_[vreg];
+    return v.global || v.next_read != kNever;
+}
+
+int32_t RegAlloc::home_of(uint32_t vreg) {
+    VregState& v = vregs_[vreg];
+    if (v.home >= 0) return v.home;
+    const uint32_t size = v.cls == RegClass::Vec ? (avx512_ ? 64u : 32u) : 8u;
+    stack_top_ = (stack_top_ + size - 1) & ~(size - 1);
+    v.home = int32_t(stack_top_);
+    stack_top_ += size;
+    if (v.cls == RegClass::Vec) ++vec_slots_;
+    return v.home;
+}
+
+// Stores and reloads go right before `at` (a move changes no flag, so they may sit between
+// a compare and its branch).
+void RegAlloc::store_home(asmjit::x86::Builder& b, uint32_t vreg, BaseNode* at) {
+    VregState& v = vregs_[vreg];
+    const int32_t home = home_of(vreg);
+    b.setCursor(at->prev());
+    switch (v.cls) {
+    case RegClass::Vec:
+        if (avx512_) b.vmovaps(asmjit::x86::ptr(asmjit::x86::rsp, home), asmjit::x86::zmm(uint32_t(v.phys)));
+        else b.vmovaps(asmjit::x86::ptr(asmjit::x86::rsp, home), asmjit::x86::ymm(uint32_t(v.phys)));
+        break;
+    case RegClass::K: b.kmovw(asmjit::x86::word_ptr(asmjit::x86::rsp, home), asmjit::x86::k(uint32_t(v.phys))); break;
+    case RegClass::Gp: b.mov(asmjit::x86::qword_ptr(asmjit::x86::rsp, home), asmjit::x86::gpq(uint32_t(v.phys))); break;
+    }
+    v.dirty = false;
+}
+
+void RegAlloc::reload(asmjit::x86::Builder& b, uint32_t vreg, BaseNode* at) {
+    VregState& v = vregs_[vreg];
+    const int32_t home = home_of(vreg);
+    b.setCursor(at->prev());
+    switch (v.cls) {
+    case RegClass::Vec:
+        if (avx512_) b.vmovaps(asmjit::x86::zmm(uint32_t(v.phys)), asmjit::x86::ptr(asmjit::x86::rsp, home));
+        else b.vmovaps(asmjit::x86::ymm(uint32_t(v.phys)), asmjit::x86::ptr(asmjit::x86::rsp, home));
+        break;
+    case RegClass::K: b.kmovw(asmjit::x86::k(uint32_t(v.phys)), asmjit::x86::word_ptr(asmjit::x86::rsp, home)); break;
+    case RegClass::Gp: b.mov(asmjit::x86::gpq(uint32_t(v.phys)), asmjit::x86::qword_ptr(asmjit::x86::rsp, home)); break;
+    }
+    v.dirty = false;
+}
+
+void RegAlloc::release(uint32_t vreg) {
+    VregState& v = vregs_[vreg];
+    if (v.phys < 0) return;
+    occupant_[index_of(v.cls)][v.phys] = 0;
+    v.phys = -1;
+}
+
+void RegAlloc::release_all() {
+    for (size_t c = 0; c < 3; ++c) {
+        for (int32_t& o : occupant_[c]) {
+            if (o) vregs_[uint32_t(o - 1)].phys = -1;
+            o = 0;
+        }
+    }
+}
+
+void RegAlloc::evict(asmjit::x86::Builder& b, int phys, RegClass cls, BaseNode* at) {
+    const int32_t o = occupant_[index_of(cls)][phys];
+    if (!o) return;
+    const uint32_t vreg = uint32_t(o - 1);
+    if (vregs_[vreg].dirty && needed_later(vreg)) store_home(b, vreg, at);
+    release(vreg);
+}
+
+// Every path into a label, and out through a jump or branch, finds the globals in their homes.
+void RegAlloc::flush_globals(asmjit::x86::Builder& b, BaseNode* at) {
+    for (size_t c = 0; c < 3; ++c) {
+        for (int32_t o : occupant_[c]) {
+            if (!o) continue;
+            const uint32_t vreg = uint32_t(o - 1);
+            if (vregs_[vreg].global && vregs_[vreg].dirty) store_home(b, vreg, at);
+        }
+    }
+}
+
+void RegAlloc::spill_across_call(asmjit::x86::Builder& b, BaseNode* at) {
+    for (RegClass cls : {RegClass::Vec, RegClass::K, RegClass::Gp}) {
+        for (int phys = 0; phys < 32; ++phys) {
+            if (cls == RegClass::Gp && !(kGpCallerSaved >> phys & 1)) continue;
+            evict(b, phys, cls, at);
+        }
+    }
+}
+
+// A free register of the class, else the one whose value is read furthest ahead (a clean one
+// on a tie: it needs no store).
+int RegAlloc::take_register(asmjit::x86::Builder& b, RegClass cls, BaseNode* at) {
+    const size_t c = index_of(cls);
+    const uint32_t allocatable =
+        cls == RegClass::Gp ? kGpAllocatable : cls == RegClass::K ? kKAllocatable : avx512_ ? 0xffffffffu : 0xffffu;
+    const uint32_t candidates = allocatable & ~locked_[c];
+    int best = -1;
+    uint64_t best_score = 0;
+    for (int phys = 0; phys < 32; ++phys) {
+        if (!(candidates >> phys & 1)) continue;
+        const int32_t o = occupant_[c][phys];
+        if (!o) return phys;
+        const VregState& v = vregs_[uint32_t(o - 1)];
+        const uint64_t score = uint64_t(v.next_read) << 1 | (v.dirty ? 0 : 1);
+        if (best < 0 || score > best_score) {
+            best = phys;
+            best_score = score;
+        }
+    }
+    evict(b, best, cls, at);
+    return best;
+}
+
+int RegAlloc::assign(asmjit::x86::Builder& b, uint32_t vreg, BaseNode* at) {
+    VregState& v = vregs_[vreg];
+    v.phys = int8_t(take_register(b, v.cls, at));
+    occupant_[index_of(v.cls)][v.phys] = int32_t(vreg + 1);
+    return v.phys;
+}
+
+void RegAlloc::allocate_inst(asmjit::x86::Builder& b, const Inst& inst) {
+    locked_[0] = locked_[1] = locked_[2] = 0;
+    Use* begin = uses_.data() + inst.first_use;
+    Use* end = begin + inst.use_count;
+    // Reads first: each in a register (reloaded if it was evicted), kept for this instruction.
+    for (Use* u = begin; u != end; ++u) {
+        VregState& v = vregs_[u->vreg];
+        if (v.phys < 0 && (u->access & kRead)) {
+            assign(b, u->vreg, inst.node);
+            reload(b, u->vreg, inst.node);
+        }
+        if (v.phys >= 0) locked_[index_of(v.cls)] |= 1u << v.phys;
+        u->phys = v.phys;
+    }
+    // Values read here for the last time free their register for this instruction's results.
+    for (Use* u = begin; u != end; ++u) {
+        VregState& v = vregs_[u->vreg];
+        v.next_read = u->next_read;
+        if (u->access == kRead && !needed_later(u->vreg)) {
+            locked_[index_of(v.cls)] &= ~(1u << v.phys);
+            release(u->vreg);
+        }
+    }
+    for (Use* u = begin; u != end; ++u) {
+        if (!(u->access & kWrite)) continue;
+        VregState& v = vregs_[u->vreg];
+        if (v.phys < 0) {
+            assign(b, u->vreg, inst.node);
+            locked_[index_of(v.cls)] |= 1u << v.phys;
+        }
+        u->phys = v.phys;
+        v.dirty = true;
+    }
+    rewrite(b, inst);
+    // Results nobody reads again (a gather's cleared mask) free their register at once.
+    for (const Use* u = begin; u != end; ++u) {
+        if ((u->access & kWrite) && !needed_later(u->vreg)) release(u->vreg);
+    }
+}
+
+// Virtual ids become the registers assigned; a copy onto itself goes.
+void RegAlloc::rewrite(asmjit::x86::Builder& b, const Inst& inst) {
+    InstNode* in = inst.node->as<InstNode>();
+    const Use* uses = uses_.data() + inst.first_use;
+    for (uint32_t r = inst.first_ref; r < inst.first_ref + inst.ref_count; ++r) {
+        const Ref& ref = refs_[r];
+        uint32_t phys = 0;
+        for (uint32_t u = 0; u < inst.use_count; ++u)
+            if (uses[u].vreg == ref.vreg) phys = uint32_t(uses[u].phys);
+        if (ref.where == kExtra) in->extraReg().setId(phys);
+        else if (ref.where >= kMemIndex) in->op(ref.where - kMemIndex).as<asmjit::x86::Mem>().setIndexId(phys);
+        else if (ref.where >= kMemBase) in->op(ref.where - kMemBase).as<asmjit::x86::Mem>().setBaseId(phys);
+        else in->op(ref.where).as<BaseReg>().setId(phys);
+    }
+    // (Not a 32-bit mov: it clears the upper half.)
+    const InstId id = in->id();
+    const bool copy = id == asmjit::x86::Inst::kIdVmovaps ||
+                      (id == asmjit::x86::Inst::kIdMov && in->op(0).isReg() && in->op(0).as<BaseReg>().type() == RegType::kX86_Gpq);
+    if (copy && in->opCount() == 2 && !in->hasExtraReg() && in->op(0).isReg() && in->op(0) == in->op(1))
+        b.removeNode(in);
+}
+
+} // namespace sljit::x86

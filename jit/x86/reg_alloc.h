@@ -1,0 +1,111 @@
+// The x86 JIT's register allocator. The emitter (x86_ops.h) records each function's
+// instructions in an asmjit x86::Builder with virtual registers (ids from asmjit's virtual
+// range); allocate() then walks the function's nodes once in order, gives every virtual
+// register a physical one, evicts the value whose next read is furthest (Belady) when a class
+// runs out, and inserts the stores and reloads at the node where they happen.
+//
+// Why one pass suffices: value numbering (value_numbering.h) forgets at every label and call,
+// so almost every value lives inside one region between labels. A value used in several
+// regions, or read before it is written in its region (a loop-carried one), is global: it has
+// a home on the stack and is stored there, when a register holds a newer value, before every
+// label, jump and branch; after a label or jump no register holds anything. Calls clobber
+// every vector and k register and r8-r11: what is read after a call is stored before it.
+//
+// Physical registers in the recorded code are left alone; the allocator only hands out
+// ymm0-15 (AVX2) or zmm0-31 (AVX-512), k1-k7 (k0 is no write mask) and r8-r11, r13-r15.
+// rbx and r12 hold the function's two arguments (function_frame.h); rax, rcx, rdx, rsi and
+// rdi are the emitter's for calls.
+#pragma once
+
+#include <asmjit/x86.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace sljit::x86 {
+
+enum class RegClass : uint8_t { Vec, K, Gp };
+
+class RegAlloc {
+public:
+    explicit RegAlloc(bool avx512) : avx512_(avx512) {}
+
+    // Fresh virtual registers of the function being recorded (ymm or zmm, k, 64-bit gp).
+    asmjit::x86::Vec new_vec();
+    asmjit::x86::KReg new_k();
+    asmjit::x86::Gp new_gp();
+
+    // Allocates the nodes after `first` to the builder's last one (one function) and starts
+    // the next function's virtual registers afresh. Spill slots go at [rsp + scratch_bytes,
+    // rsp + the result): the stack bytes the function needs, rsp 64-byte aligned.
+    uint32_t allocate(asmjit::x86::Builder& b, asmjit::BaseNode* first, uint32_t scratch_bytes);
+
+    // Vector spill slots used by the functions allocated so far.
+    uint32_t vec_spill_slots() const { return vec_slots_; }
+
+private:
+    enum class Kind : uint8_t { Plain, Label, Jump, Branch, Call };
+    // One virtual register of an instruction, its operands' references merged.
+    struct Use {
+        uint32_t vreg;
+        uint8_t access;     // kRead | kWrite
+        uint32_t next_read; // position of the value's next read, kNever if none
+        int8_t phys;        // the register it got here
+    };
+    // Where an instruction names a virtual register, to rewrite it.
+    struct Ref {
+        uint32_t vreg;
+        uint8_t where; // operand index; kMemBase/kMemIndex + operand index; kExtra
+    };
+    struct Inst {
+        asmjit::BaseNode* node;
+        Kind kind;
+        uint32_t first_use, use_count, first_ref, ref_count;
+    };
+    struct VregState {
+        RegClass cls = RegClass::Vec;
+        int8_t phys = -1;
+        bool dirty = false;  // the register is newer than the home
+        bool global = false; // lives across a region boundary (or is loop-carried)
+        int32_t home = -1;   // stack offset, -1 before the first store
+        uint32_t region = 0;
+        bool seen = false;
+        uint32_t next_read = 0; // as of the last use processed
+    };
+
+    uint32_t new_vreg(RegClass cls);
+    void scan(asmjit::BaseNode* first, asmjit::BaseNode* last);
+    void add_ref(uint32_t pos, uint32_t vreg, uint8_t where, uint8_t access);
+    void compute_next_reads();
+    void classify();
+    void run(asmjit::x86::Builder& b);
+
+    void allocate_inst(asmjit::x86::Builder& b, const Inst& inst);
+    int assign(asmjit::x86::Builder& b, uint32_t vreg, asmjit::BaseNode* at);
+    int take_register(asmjit::x86::Builder& b, RegClass cls, asmjit::BaseNode* at);
+    void evict(asmjit::x86::Builder& b, int phys, RegClass cls, asmjit::BaseNode* at);
+    void store_home(asmjit::x86::Builder& b, uint32_t vreg, asmjit::BaseNode* at);
+    void reload(asmjit::x86::Builder& b, uint32_t vreg, asmjit::BaseNode* at);
+    void flush_globals(asmjit::x86::Builder& b, asmjit::BaseNode* at);
+    void spill_across_call(asmjit::x86::Builder& b, asmjit::BaseNode* at);
+    void release(uint32_t vreg);
+    void release_all();
+    bool needed_later(uint32_t vreg) const;
+    int32_t home_of(uint32_t vreg);
+    void rewrite(asmjit::x86::Builder& b, const Inst& inst);
+
+    static constexpr uint32_t kNever = UINT32_MAX;
+
+    bool avx512_;
+    std::vector<VregState> vregs_;
+    std::vector<Inst> insts_;
+    std::vector<Use> uses_;
+    std::vector<Ref> refs_;
+    std::vector<uint32_t> scratch_; // per vreg, the next read while scanning backwards
+    int32_t occupant_[3][32] = {};   // per class and physical register: vreg + 1, 0 if free
+    uint32_t locked_[3] = {};        // registers the current instruction names
+    uint32_t stack_top_ = 0;
+    uint32_t vec_slots_ = 0;
+};
+
+} // namespace sljit::x86
