@@ -5,6 +5,7 @@
 #include "jit/x86/operand_access.h"
 
 #include <algorithm>
+#include <bit>
 
 namespace sljit::x86 {
 
@@ -20,6 +21,12 @@ constexpr uint8_t kExtra = 31;
 constexpr uint32_t kGpAllocatable = 0xef00u; // r8-r11, r13-r15
 constexpr uint32_t kGpCallerSaved = 0x0f00u; // r8-r11
 constexpr uint32_t kKAllocatable = 0xfeu;    // k1-k7
+constexpr uint32_t kGpPinnable = 0xe000u;    // r13-r15: calls keep them
+// The vector registers globals may be pinned to; the locals of a stretch keep the rest (plastic
+// with two lights, jit/x86/README.md: AVX-512 24 pinnable gave 3 spill slots, 16 gave 17; AVX2
+// 10 gave 31, 8 gave 34, 12 gave 29 with more reloads of locals: 10,824 code bytes, not 10,112).
+constexpr uint32_t kPinnedVec512 = 0xffffff00u; // zmm8-31
+constexpr uint32_t kPinnedVec256 = 0xffc0u;     // ymm6-15
 
 size_t index_of(RegClass c) { return size_t(c); }
 
@@ -58,6 +65,9 @@ void RegAlloc::add_ref(uint32_t pos, uint32_t vreg, uint8_t where, uint8_t acces
 void RegAlloc::scan(BaseNode* first, BaseNode* last) {
     for (BaseNode* node = first; node; node = node->next()) {
         if (node->isLabel()) {
+            const uint32_t id = node->as<LabelNode>()->labelId();
+            if (id >= label_pos_.size()) label_pos_.resize(size_t(id) + 1, -1);
+            label_pos_[id] = int32_t(insts_.size());
             insts_.push_back(Inst{node, Kind::Label, 0, 0, 0, 0});
         } else if (node->isInst()) {
             InstNode* in = node->as<InstNode>();
@@ -67,6 +77,12 @@ void RegAlloc::scan(BaseNode* first, BaseNode* last) {
             else if (id == asmjit::x86::Inst::kIdCall) kind = Kind::Call;
             else if (in->opCount() == 1 && in->op(0).isLabel()) kind = Kind::Branch;
             const uint32_t pos = uint32_t(insts_.size());
+            // A jump or branch to a label bound before it closes a loop.
+            if (in->opCount() == 1 && in->op(0).isLabel()) {
+                const uint32_t target = in->op(0).as<Label>().id();
+                if (target < label_pos_.size() && label_pos_[target] >= 0)
+                    loops_.emplace_back(uint32_t(label_pos_[target]), pos);
+            }
             insts_.push_back(Inst{node, kind, uint32_t(uses_.size()), 0, uint32_t(refs_.size()), 0});
             const bool zeroing = is_zeroing_idiom(*in);
             for (uint32_t i = 0; i < in->opCount(); ++i) {
@@ -107,12 +123,15 @@ void RegAlloc::compute_next_reads() {
 // region and the first writes it; everything else is global.
 void RegAlloc::classify() {
     uint32_t region = 0;
-    for (const Inst& inst : insts_) {
+    for (uint32_t pos = 0; pos < insts_.size(); ++pos) {
+        const Inst& inst = insts_[pos];
         if (inst.kind == Kind::Label) ++region;
         for (uint32_t u = inst.first_use; u < inst.first_use + inst.use_count; ++u) {
             VregState& v = vregs_[uses_[u].vreg];
+            v.last = pos;
             if (!v.seen) {
                 v.seen = true;
+                v.first = pos;
                 v.region = region;
                 if (uses_[u].access & kRead) v.global = true;
             } else if (v.region != region) {
@@ -128,10 +147,17 @@ uint32_t RegAlloc::allocate(asmjit::x86::Builder& b, BaseNode* first, uint32_t s
     uses_.clear();
     refs_.clear();
     std::fill(&occupant_[0][0], &occupant_[0][0] + 3 * 32, 0);
+    occupied_[0] = occupied_[1] = occupied_[2] = 0;
+    reserved_[0] = reserved_[1] = reserved_[2] = 0;
+    label_pos_.clear();
+    loops_.clear();
     stack_top_ = (scratch_bytes + 63u) & ~63u;
+    free_homes_[0].clear();
+    free_homes_[1].clear();
     scan(first->next(), b.lastNode());
     compute_next_reads();
     classify();
+    pin_globals();
     run(b);
     const uint32_t bytes = stack_top_ > scratch_bytes ? stack_top_ : scratch_bytes;
     vregs_.clear();
@@ -139,20 +165,108 @@ uint32_t RegAlloc::allocate(asmjit::x86::Builder& b, BaseNode* first, uint32_t s
 }
 
 void RegAlloc::run(asmjit::x86::Builder& b) {
-    for (const Inst& inst : insts_) {
+    for (uint32_t pos = 0; pos < insts_.size(); ++pos) {
+        const Inst& inst = insts_[pos];
+        start_pins(b, pos, inst.node);
         switch (inst.kind) {
         case Kind::Label:
             flush_globals(b, inst.node);
             release_all();
+            // A path in may not have stored a pinned register at its last call: the next
+            // call stores it again.
+            for (uint32_t bits = reserved_[index_of(RegClass::Vec)]; bits; bits &= bits - 1)
+                vregs_[uint32_t(occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)] - 1)].dirty = true;
             break;
         case Kind::Jump:
             flush_globals(b, inst.node);
             release_all();
             break;
         case Kind::Branch: flush_globals(b, inst.node); break;
-        case Kind::Call: spill_across_call(b, inst.node); break;
+        case Kind::Call:
+            spill_across_call(b, inst.node);
+            reload_pins_after_call(b, inst.node);
+            break;
         case Kind::Plain: allocate_inst(b, inst); break;
         }
+        end_pins(pos);
+    }
+}
+
+// Each global's range grows over the loops it overlaps (a value live into a loop is live
+// through all of it), then a linear scan over the ranges hands out the pinnable registers;
+// a global that finds none stays in its stack home.
+void RegAlloc::pin_globals() {
+    pin_order_.clear();
+    for (uint32_t id = 0; id < vregs_.size(); ++id) {
+        VregState& v = vregs_[id];
+        if (!v.global || v.cls == RegClass::K) continue;
+        for (bool grew = true; grew;) {
+            grew = false;
+            for (const auto& [head, back] : loops_) {
+                if (v.first > back || v.last < head || (v.first <= head && v.last >= back)) continue;
+                v.first = std::min(v.first, head);
+                v.last = std::max(v.last, back);
+                grew = true;
+            }
+        }
+        pin_order_.push_back(id);
+    }
+    // By last use, each to the register free at its first use that was busy the longest (the
+    // greedy that pins the most ranges).
+    std::sort(pin_order_.begin(), pin_order_.end(),
+              [&](uint32_t a, uint32_t b) { return vregs_[a].last < vregs_[b].last; });
+    int64_t busy_until[3][32];
+    for (auto& c : busy_until) std::fill(c, c + 32, int64_t(-1));
+    const uint32_t pool[3] = {avx512_ ? kPinnedVec512 : kPinnedVec256, 0, kGpPinnable};
+    std::vector<uint32_t> pinned;
+    for (uint32_t id : pin_order_) {
+        VregState& v = vregs_[id];
+        const size_t c = index_of(v.cls);
+        int best = -1;
+        for (uint32_t bits = pool[c]; bits; bits &= bits - 1) {
+            const int r = std::countr_zero(bits);
+            if (busy_until[c][r] < int64_t(v.first) && (best < 0 || busy_until[c][r] > busy_until[c][best])) best = r;
+        }
+        if (best < 0) continue;
+        busy_until[c][best] = v.last;
+        v.pinned = true;
+        v.pin = int8_t(best);
+        pinned.push_back(id);
+    }
+    pin_ends_ = pinned; // by last use
+    pin_order_ = pinned;
+    std::sort(pin_order_.begin(), pin_order_.end(),
+              [&](uint32_t a, uint32_t b) { return vregs_[a].first < vregs_[b].first; });
+    next_start_ = next_end_ = 0;
+}
+// A pinned range begins: whatever holds its register leaves it (stored if still needed).
+void RegAlloc::start_pins(asmjit::x86::Builder& b, uint32_t pos, BaseNode* at) {
+    for (; next_start_ < pin_order_.size() && vregs_[pin_order_[next_start_]].first <= pos; ++next_start_) {
+        const uint32_t id = pin_order_[next_start_];
+        VregState& v = vregs_[id];
+        const size_t c = index_of(v.cls);
+        evict(b, v.pin, v.cls, at);
+        v.phys = v.pin;
+        occupant_[c][v.phys] = int32_t(id + 1);
+        occupied_[c] |= 1u << v.phys;
+        reserved_[c] |= 1u << v.phys;
+    }
+}
+
+void RegAlloc::end_pins(uint32_t pos) {
+    for (; next_end_ < pin_ends_.size() && vregs_[pin_ends_[next_end_]].last <= pos; ++next_end_) {
+        const uint32_t id = pin_ends_[next_end_];
+        VregState& v = vregs_[id];
+        reserved_[index_of(v.cls)] &= ~(1u << v.pin);
+        release(id);
+    }
+}
+
+// The call clobbered the pinned vector registers; spill_across_call stored them.
+void RegAlloc::reload_pins_after_call(asmjit::x86::Builder& b, BaseNode* call) {
+    for (uint32_t bits = reserved_[index_of(RegClass::Vec)]; bits; bits &= bits - 1) {
+        const uint32_t id = uint32_t(occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)] - 1);
+        reload(b, id, call->next());
     }
 }
 
@@ -164,11 +278,16 @@ bool RegAlloc::needed_later(uint32_t vreg) const {
 int32_t RegAlloc::home_of(uint32_t vreg) {
     VregState& v = vregs_[vreg];
     if (v.home >= 0) return v.home;
+    std::vector<int32_t>& free = free_homes_[v.cls == RegClass::Vec ? 0 : 1];
+    if (!free.empty()) {
+        v.home = free.back();
+        free.pop_back();
+        return v.home;
+    }
     const uint32_t size = v.cls == RegClass::Vec ? (avx512_ ? 64u : 32u) : 8u;
     stack_top_ = (stack_top_ + size - 1) & ~(size - 1);
     v.home = int32_t(stack_top_);
     stack_top_ += size;
-    if (v.cls == RegClass::Vec) ++vec_slots_;
     return v.home;
 }
 
@@ -204,19 +323,32 @@ void RegAlloc::reload(asmjit::x86::Builder& b, uint32_t vreg, BaseNode* at) {
     v.dirty = false;
 }
 
+// A local's value is dead: its home (if it got one) can hold another's. A global's home is
+// its own for the whole function.
+void RegAlloc::end_of_value(uint32_t vreg) {
+    release(vreg);
+    VregState& v = vregs_[vreg];
+    if (v.global || v.home < 0) return;
+    free_homes_[v.cls == RegClass::Vec ? 0 : 1].push_back(v.home);
+    v.home = -1;
+}
+
 void RegAlloc::release(uint32_t vreg) {
     VregState& v = vregs_[vreg];
     if (v.phys < 0) return;
     occupant_[index_of(v.cls)][v.phys] = 0;
+    occupied_[index_of(v.cls)] &= ~(1u << v.phys);
     v.phys = -1;
 }
 
 void RegAlloc::release_all() {
     for (size_t c = 0; c < 3; ++c) {
-        for (int32_t& o : occupant_[c]) {
-            if (o) vregs_[uint32_t(o - 1)].phys = -1;
+        for (uint32_t bits = occupied_[c] & ~reserved_[c]; bits; bits &= bits - 1) {
+            int32_t& o = occupant_[c][std::countr_zero(bits)];
+            vregs_[uint32_t(o - 1)].phys = -1;
             o = 0;
         }
+        occupied_[c] &= reserved_[c];
     }
 }
 
@@ -224,26 +356,32 @@ void RegAlloc::evict(asmjit::x86::Builder& b, int phys, RegClass cls, BaseNode* 
     const int32_t o = occupant_[index_of(cls)][phys];
     if (!o) return;
     const uint32_t vreg = uint32_t(o - 1);
-    if (vregs_[vreg].dirty && needed_later(vreg)) store_home(b, vreg, at);
+    if (!needed_later(vreg)) return end_of_value(vreg);
+    if (vregs_[vreg].dirty) store_home(b, vreg, at);
     release(vreg);
 }
 
 // Every path into a label, and out through a jump or branch, finds the globals in their homes.
 void RegAlloc::flush_globals(asmjit::x86::Builder& b, BaseNode* at) {
     for (size_t c = 0; c < 3; ++c) {
-        for (int32_t o : occupant_[c]) {
-            if (!o) continue;
-            const uint32_t vreg = uint32_t(o - 1);
-            if (vregs_[vreg].global && vregs_[vreg].dirty) store_home(b, vreg, at);
+        for (uint32_t bits = occupied_[c]; bits; bits &= bits - 1) {
+            const uint32_t vreg = uint32_t(occupant_[c][std::countr_zero(bits)] - 1);
+            if (vregs_[vreg].global && !vregs_[vreg].pinned && vregs_[vreg].dirty) store_home(b, vreg, at);
         }
     }
 }
 
 void RegAlloc::spill_across_call(asmjit::x86::Builder& b, BaseNode* at) {
     for (RegClass cls : {RegClass::Vec, RegClass::K, RegClass::Gp}) {
-        for (int phys = 0; phys < 32; ++phys) {
-            if (cls == RegClass::Gp && !(kGpCallerSaved >> phys & 1)) continue;
-            evict(b, phys, cls, at);
+        const uint32_t clobbered = cls == RegClass::Gp ? kGpCallerSaved : ~0u;
+        for (uint32_t bits = occupied_[index_of(cls)] & clobbered; bits; bits &= bits - 1) {
+            const int phys = std::countr_zero(bits);
+            if (!(reserved_[index_of(cls)] >> phys & 1)) {
+                evict(b, phys, cls, at);
+                continue;
+            }
+            const uint32_t vreg = uint32_t(occupant_[index_of(cls)][phys] - 1);
+            if (vregs_[vreg].dirty) store_home(b, vreg, at);
         }
     }
 }
@@ -254,14 +392,13 @@ int RegAlloc::take_register(asmjit::x86::Builder& b, RegClass cls, BaseNode* at)
     const size_t c = index_of(cls);
     const uint32_t allocatable =
         cls == RegClass::Gp ? kGpAllocatable : cls == RegClass::K ? kKAllocatable : avx512_ ? 0xffffffffu : 0xffffu;
-    const uint32_t candidates = allocatable & ~locked_[c];
+    const uint32_t candidates = allocatable & ~locked_[c] & ~reserved_[c];
+    if (const uint32_t free = candidates & ~occupied_[c]) return std::countr_zero(free);
     int best = -1;
     uint64_t best_score = 0;
-    for (int phys = 0; phys < 32; ++phys) {
-        if (!(candidates >> phys & 1)) continue;
-        const int32_t o = occupant_[c][phys];
-        if (!o) return phys;
-        const VregState& v = vregs_[uint32_t(o - 1)];
+    for (uint32_t bits = candidates; bits; bits &= bits - 1) {
+        const int phys = std::countr_zero(bits);
+        const VregState& v = vregs_[uint32_t(occupant_[c][phys] - 1)];
         const uint64_t score = uint64_t(v.next_read) << 1 | (v.dirty ? 0 : 1);
         if (best < 0 || score > best_score) {
             best = phys;
@@ -276,6 +413,7 @@ int RegAlloc::assign(asmjit::x86::Builder& b, uint32_t vreg, BaseNode* at) {
     VregState& v = vregs_[vreg];
     v.phys = int8_t(take_register(b, v.cls, at));
     occupant_[index_of(v.cls)][v.phys] = int32_t(vreg + 1);
+    occupied_[index_of(v.cls)] |= 1u << v.phys;
     return v.phys;
 }
 
@@ -299,7 +437,7 @@ void RegAlloc::allocate_inst(asmjit::x86::Builder& b, const Inst& inst) {
         v.next_read = u->next_read;
         if (u->access == kRead && !needed_later(u->vreg)) {
             locked_[index_of(v.cls)] &= ~(1u << v.phys);
-            release(u->vreg);
+            end_of_value(u->vreg);
         }
     }
     for (Use* u = begin; u != end; ++u) {
@@ -315,7 +453,7 @@ void RegAlloc::allocate_inst(asmjit::x86::Builder& b, const Inst& inst) {
     rewrite(b, inst);
     // Results nobody reads again (a gather's cleared mask) free their register at once.
     for (const Use* u = begin; u != end; ++u) {
-        if ((u->access & kWrite) && !needed_later(u->vreg)) release(u->vreg);
+        if ((u->access & kWrite) && !needed_later(u->vreg)) end_of_value(u->vreg);
     }
 }
 

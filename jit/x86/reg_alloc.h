@@ -6,10 +6,14 @@
 //
 // Why one pass suffices: value numbering (value_numbering.h) forgets at every label and call,
 // so almost every value lives inside one region between labels. A value used in several
-// regions, or read before it is written in its region (a loop-carried one), is global: it has
-// a home on the stack and is stored there, when a register holds a newer value, before every
-// label, jump and branch; after a label or jump no register holds anything. Calls clobber
-// every vector and k register and r8-r11: what is read after a call is stored before it.
+// regions, or read before it is written in its region (a loop-carried one), is global. A
+// global gets a register of its own from its first to its last use, stretched over every loop
+// it overlaps (a jump back to an earlier label), while the class has one to spare
+// (kPinnedVec512, kPinnedVec256, r13-r15): no other value uses it there, so it holds the global on every path.
+// Around a call the pinned register is stored and reloaded. A global left without one has a
+// home on the stack and is stored there, when a register holds a newer value, before every
+// label, jump and branch; after a label or jump no register holds anything else. Calls
+// clobber every vector and k register and r8-r11: what is read after a call is stored before.
 //
 // Physical registers in the recorded code are left alone; the allocator only hands out
 // ymm0-15 (AVX2) or zmm0-31 (AVX-512), k1-k7 (k0 is no write mask) and r8-r11, r13-r15.
@@ -40,9 +44,6 @@ public:
     // rsp + the result): the stack bytes the function needs, rsp 64-byte aligned.
     uint32_t allocate(asmjit::x86::Builder& b, asmjit::BaseNode* first, uint32_t scratch_bytes);
 
-    // Vector spill slots used by the functions allocated so far.
-    uint32_t vec_spill_slots() const { return vec_slots_; }
-
 private:
     enum class Kind : uint8_t { Plain, Label, Jump, Branch, Call };
     // One virtual register of an instruction, its operands' references merged.
@@ -64,6 +65,9 @@ private:
     };
     struct VregState {
         RegClass cls = RegClass::Vec;
+        bool pinned = false; // a global with its own register over [first, last]
+        int8_t pin = -1;
+        uint32_t first = 0, last = 0; // positions of its first and last use
         int8_t phys = -1;
         bool dirty = false;  // the register is newer than the home
         bool global = false; // lives across a region boundary (or is loop-carried)
@@ -78,6 +82,10 @@ private:
     void add_ref(uint32_t pos, uint32_t vreg, uint8_t where, uint8_t access);
     void compute_next_reads();
     void classify();
+    void pin_globals();
+    void start_pins(asmjit::x86::Builder& b, uint32_t pos, asmjit::BaseNode* at);
+    void end_pins(uint32_t pos);
+    void reload_pins_after_call(asmjit::x86::Builder& b, asmjit::BaseNode* call);
     void run(asmjit::x86::Builder& b);
 
     void allocate_inst(asmjit::x86::Builder& b, const Inst& inst);
@@ -89,6 +97,7 @@ private:
     void flush_globals(asmjit::x86::Builder& b, asmjit::BaseNode* at);
     void spill_across_call(asmjit::x86::Builder& b, asmjit::BaseNode* at);
     void release(uint32_t vreg);
+    void end_of_value(uint32_t vreg);
     void release_all();
     bool needed_later(uint32_t vreg) const;
     int32_t home_of(uint32_t vreg);
@@ -103,9 +112,16 @@ private:
     std::vector<Ref> refs_;
     std::vector<uint32_t> scratch_; // per vreg, the next read while scanning backwards
     int32_t occupant_[3][32] = {};   // per class and physical register: vreg + 1, 0 if free
+    uint32_t occupied_[3] = {};      // per class: the registers holding a value
     uint32_t locked_[3] = {};        // registers the current instruction names
+    uint32_t reserved_[3] = {};      // registers pinned to a global at this point
+    std::vector<int32_t> label_pos_; // per label id: the position of its node
+    std::vector<std::pair<uint32_t, uint32_t>> loops_; // [label, jump back to it]
+    std::vector<uint32_t> pin_order_; // pinned globals by first use
+    std::vector<uint32_t> pin_ends_;  // the same by last use
+    size_t next_start_ = 0, next_end_ = 0;
     uint32_t stack_top_ = 0;
-    uint32_t vec_slots_ = 0;
+    std::vector<int32_t> free_homes_[2]; // homes of dead locals: vector-sized, 8-byte
 };
 
 } // namespace sljit::x86

@@ -131,6 +131,30 @@ TEST_P(RegAllocTest, ValuesLiveAcrossACallAreKept) {
     for (int l = 0; l < w(); ++l) EXPECT_EQ(lane(2, l), l > 2 ? float(l) * 10.0f + float(l) + 3.0f : -1.0f) << l;
 }
 
+// A value from before a branch, read after calls on both paths: the path that skips the first
+// call must still find it stored at the second (a register pinned to a global is stored
+// again after every label).
+TEST_P(RegAllocTest, AValueLiveAcrossCallsOnEitherPathOfABranch) {
+    if (skip()) GTEST_SKIP() << "CPU lacks " << target_name(GetParam());
+    for (int l = 0; l < w(); ++l) lane(0, l) = float(l), lane(1, l) = 5.0f;
+    ops_.begin_function();
+    const jit::Vec kept = ops_.binary(jit::BinaryOp::Mul, ops_.load(at(1)), ops_.load(at(1)));
+    const jit::Label other = ops_.new_label(), join = ops_.new_label();
+    ops_.branch_if_none(ops_.compare(jit::CmpOp::Gt, ops_.load(at(0)), ops_.broadcast(100.0f)), other);
+    ops_.call_helper(add_one_to_first_vector, 1);
+    ops_.jump(join);
+    ops_.bind(other);
+    ops_.store(at(3), kept);
+    ops_.bind(join);
+    ops_.call_helper(add_one_to_first_vector, 2);
+    ops_.store(at(2), ops_.binary(jit::BinaryOp::Add, kept, ops_.load(at(0))));
+    run();
+    for (int l = 0; l < w(); ++l) {
+        EXPECT_EQ(lane(2, l), 25.0f + float(l) + 2.0f) << "lane " << l;
+        EXPECT_EQ(lane(3, l), 25.0f) << "lane " << l;
+    }
+}
+
 // Sixteen masks live at once (more than k1-k7 under AVX-512), then a branch around a store
 // with values live on the fall-through path.
 TEST_P(RegAllocTest, MoreLiveMasksThanMaskRegistersAndABranch) {
