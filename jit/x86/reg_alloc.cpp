@@ -50,13 +50,14 @@ asmjit::x86::Gp RegAlloc::new_gp() { return asmjit::x86::Gpq(new_vreg(RegClass::
 
 void RegAlloc::add_ref(uint32_t pos, uint32_t vreg, uint8_t where, uint8_t access) {
     Inst& inst = insts_[pos];
-    refs_.push_back(Ref{vreg, where});
     ++inst.ref_count;
     for (uint32_t u = inst.first_use; u < inst.first_use + inst.use_count; ++u) {
         if (uses_[u].vreg != vreg) continue;
         uses_[u].access |= access;
+        refs_.push_back(Ref{u, where});
         return;
     }
+    refs_.push_back(Ref{uint32_t(uses_.size()), where});
     uses_.push_back(Use{vreg, access, kNever, -1});
     ++inst.use_count;
 }
@@ -146,6 +147,10 @@ uint32_t RegAlloc::allocate(asmjit::x86::Builder& b, BaseNode* first, uint32_t s
     insts_.clear();
     uses_.clear();
     refs_.clear();
+    // About two uses per instruction, and fewer instructions than virtual registers twice.
+    insts_.reserve(vregs_.size() * 2);
+    uses_.reserve(vregs_.size() * 4);
+    refs_.reserve(vregs_.size() * 4);
     std::fill(&occupant_[0][0], &occupant_[0][0] + 3 * 32, 0);
     occupied_[0] = occupied_[1] = occupied_[2] = 0;
     reserved_[0] = reserved_[1] = reserved_[2] = 0;
@@ -460,12 +465,9 @@ void RegAlloc::allocate_inst(asmjit::x86::Builder& b, const Inst& inst) {
 // Virtual ids become the registers assigned; a copy onto itself goes.
 void RegAlloc::rewrite(asmjit::x86::Builder& b, const Inst& inst) {
     InstNode* in = inst.node->as<InstNode>();
-    const Use* uses = uses_.data() + inst.first_use;
     for (uint32_t r = inst.first_ref; r < inst.first_ref + inst.ref_count; ++r) {
         const Ref& ref = refs_[r];
-        uint32_t phys = 0;
-        for (uint32_t u = 0; u < inst.use_count; ++u)
-            if (uses[u].vreg == ref.vreg) phys = uint32_t(uses[u].phys);
+        const uint32_t phys = uint32_t(uses_[ref.use].phys);
         if (ref.where == kExtra) in->extraReg().setId(phys);
         else if (ref.where >= kMemIndex) in->op(ref.where - kMemIndex).as<asmjit::x86::Mem>().setIndexId(phys);
         else if (ref.where >= kMemBase) in->op(ref.where - kMemBase).as<asmjit::x86::Mem>().setBaseId(phys);

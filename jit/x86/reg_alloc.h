@@ -55,7 +55,7 @@ private:
     };
     // Where an instruction names a virtual register, to rewrite it.
     struct Ref {
-        uint32_t vreg;
+        uint32_t use;  // index into uses_ of its virtual register's use
         uint8_t where; // operand index; kMemBase/kMemIndex + operand index; kExtra
     };
     struct Inst {
