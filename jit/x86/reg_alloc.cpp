@@ -172,21 +172,24 @@ uint32_t RegAlloc::allocate(asmjit::x86::Builder& b, BaseNode* first, uint32_t s
 void RegAlloc::run(asmjit::x86::Builder& b) {
     for (uint32_t pos = 0; pos < insts_.size(); ++pos) {
         const Inst& inst = insts_[pos];
+        cur_pos_ = pos;
         start_pins(b, pos, inst.node);
         switch (inst.kind) {
         case Kind::Label:
-            flush_globals(b, inst.node);
+            flush_globals(b, inst.node, pos);
             release_all();
             // A path in may not have stored a pinned register at its last call: the next
             // call stores it again.
-            for (uint32_t bits = reserved_[index_of(RegClass::Vec)]; bits; bits &= bits - 1)
-                vregs_[uint32_t(occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)] - 1)].dirty = true;
+            for (uint32_t bits = reserved_[index_of(RegClass::Vec)]; bits; bits &= bits - 1) {
+                const int32_t o = occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)];
+                if (o) vregs_[uint32_t(o - 1)].dirty = true;
+            }
             break;
         case Kind::Jump:
-            flush_globals(b, inst.node);
+            flush_globals(b, inst.node, jump_target(inst));
             release_all();
             break;
-        case Kind::Branch: flush_globals(b, inst.node); break;
+        case Kind::Branch: flush_globals(b, inst.node, jump_target(inst)); break;
         case Kind::Call:
             spill_across_call(b, inst.node);
             reload_pins_after_call(b, inst.node);
@@ -204,7 +207,7 @@ void RegAlloc::pin_globals() {
     pin_order_.clear();
     for (uint32_t id = 0; id < vregs_.size(); ++id) {
         VregState& v = vregs_[id];
-        if (!v.global || v.cls == RegClass::K) continue;
+        if (!v.global) continue;
         for (bool grew = true; grew;) {
             grew = false;
             for (const auto& [head, back] : loops_) {
@@ -214,7 +217,7 @@ void RegAlloc::pin_globals() {
                 grew = true;
             }
         }
-        pin_order_.push_back(id);
+        if (v.cls != RegClass::K) pin_order_.push_back(id);
     }
     // By last use, each to the register free at its first use that was busy the longest (the
     // greedy that pins the most ranges).
@@ -270,14 +273,23 @@ void RegAlloc::end_pins(uint32_t pos) {
 // The call clobbered the pinned vector registers; spill_across_call stored them.
 void RegAlloc::reload_pins_after_call(asmjit::x86::Builder& b, BaseNode* call) {
     for (uint32_t bits = reserved_[index_of(RegClass::Vec)]; bits; bits &= bits - 1) {
-        const uint32_t id = uint32_t(occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)] - 1);
-        reload(b, id, call->next());
+        const int32_t o = occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)];
+        if (o) reload(b, uint32_t(o - 1), call->next());
     }
 }
 
+// A global's range covers every place it is live (loops included), so a global is dead past
+// its range's end; a local is dead after its last read.
 bool RegAlloc::needed_later(uint32_t vreg) const {
     const VregState& v = vregs_[vreg];
-    return v.global || v.next_read != kNever;
+    return v.global ? v.last > cur_pos_ : v.next_read != kNever;
+}
+
+uint32_t RegAlloc::jump_target(const Inst& inst) const {
+    const Operand& op = inst.node->as<InstNode>()->op(0);
+    if (!op.isLabel()) return kNever; // ret
+    const uint32_t id = op.as<Label>().id();
+    return id < label_pos_.size() && label_pos_[id] >= 0 ? uint32_t(label_pos_[id]) : kNever;
 }
 
 int32_t RegAlloc::home_of(uint32_t vreg) {
@@ -366,12 +378,14 @@ void RegAlloc::evict(asmjit::x86::Builder& b, int phys, RegClass cls, BaseNode* 
     release(vreg);
 }
 
-// Every path into a label, and out through a jump or branch, finds the globals in their homes.
-void RegAlloc::flush_globals(asmjit::x86::Builder& b, BaseNode* at) {
+// Every path into a label, and out through a jump or branch, finds the globals live at the
+// label (`target`, its position) in their homes.
+void RegAlloc::flush_globals(asmjit::x86::Builder& b, BaseNode* at, uint32_t target) {
     for (size_t c = 0; c < 3; ++c) {
         for (uint32_t bits = occupied_[c]; bits; bits &= bits - 1) {
             const uint32_t vreg = uint32_t(occupant_[c][std::countr_zero(bits)] - 1);
-            if (vregs_[vreg].global && !vregs_[vreg].pinned && vregs_[vreg].dirty) store_home(b, vreg, at);
+            const VregState& v = vregs_[vreg];
+            if (v.global && !v.pinned && v.dirty && v.first <= target && target <= v.last) store_home(b, vreg, at);
         }
     }
 }

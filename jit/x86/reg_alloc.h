@@ -94,7 +94,8 @@ private:
     void evict(asmjit::x86::Builder& b, int phys, RegClass cls, asmjit::BaseNode* at);
     void store_home(asmjit::x86::Builder& b, uint32_t vreg, asmjit::BaseNode* at);
     void reload(asmjit::x86::Builder& b, uint32_t vreg, asmjit::BaseNode* at);
-    void flush_globals(asmjit::x86::Builder& b, asmjit::BaseNode* at);
+    void flush_globals(asmjit::x86::Builder& b, asmjit::BaseNode* at, uint32_t target);
+    uint32_t jump_target(const Inst& inst) const; // the position of its label, kNever for ret
     void spill_across_call(asmjit::x86::Builder& b, asmjit::BaseNode* at);
     void release(uint32_t vreg);
     void end_of_value(uint32_t vreg);
@@ -120,6 +121,7 @@ private:
     std::vector<uint32_t> pin_order_; // pinned globals by first use
     std::vector<uint32_t> pin_ends_;  // the same by last use
     size_t next_start_ = 0, next_end_ = 0;
+    uint32_t cur_pos_ = 0; // the instruction being allocated
     uint32_t stack_top_ = 0;
     std::vector<int32_t> free_homes_[2]; // homes of dead locals: vector-sized, 8-byte
 };
