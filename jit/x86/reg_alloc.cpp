@@ -23,10 +23,11 @@ constexpr uint32_t kGpCallerSaved = 0x0f00u; // r8-r11
 constexpr uint32_t kKAllocatable = 0xfeu;    // k1-k7
 constexpr uint32_t kGpPinnable = 0xe000u;    // r13-r15: calls keep them
 // The vector registers globals may be pinned to; the locals of a stretch keep the rest (plastic
-// with two lights, jit/x86/README.md: AVX-512 24 pinnable gave 3 spill slots, 16 gave 17; AVX2
-// 10 gave 31, 8 gave 34, 12 gave 29 with more reloads of locals: 10,824 code bytes, not 10,112).
+// with two lights, jit/x86/README.md: AVX-512 24 pinnable gave 3 spill slots, 16 gave 17. AVX2's
+// locals need more: generated code Ir of lambert_phong with 4 / 6 / 8 / 10 / 12 pinnable 1.310 /
+// 1.314 / 1.330 / 1.383 / 1.531 M, plastic's 6 and 8 the least, 4 more).
 constexpr uint32_t kPinnedVec512 = 0xffffff00u; // zmm8-31
-constexpr uint32_t kPinnedVec256 = 0xffc0u;     // ymm6-15
+constexpr uint32_t kPinnedVec256 = 0xfc00u;     // ymm10-15
 
 size_t index_of(RegClass c) { return size_t(c); }
 
@@ -154,6 +155,7 @@ uint32_t RegAlloc::allocate(asmjit::x86::Builder& b, BaseNode* first, uint32_t s
     std::fill(&occupant_[0][0], &occupant_[0][0] + 3 * 32, 0);
     occupied_[0] = occupied_[1] = occupied_[2] = 0;
     reserved_[0] = reserved_[1] = reserved_[2] = 0;
+    used_gp_ = 0;
     label_pos_.clear();
     loops_.clear();
     stack_top_ = (scratch_bytes + 63u) & ~63u;
@@ -258,6 +260,7 @@ void RegAlloc::start_pins(asmjit::x86::Builder& b, uint32_t pos, BaseNode* at) {
         occupant_[c][v.phys] = int32_t(id + 1);
         occupied_[c] |= 1u << v.phys;
         reserved_[c] |= 1u << v.phys;
+        if (v.cls == RegClass::Gp) used_gp_ |= 1u << v.phys;
     }
 }
 
@@ -433,6 +436,7 @@ int RegAlloc::assign(asmjit::x86::Builder& b, uint32_t vreg, BaseNode* at) {
     v.phys = int8_t(take_register(b, v.cls, at));
     occupant_[index_of(v.cls)][v.phys] = int32_t(vreg + 1);
     occupied_[index_of(v.cls)] |= 1u << v.phys;
+    if (v.cls == RegClass::Gp) used_gp_ |= 1u << v.phys;
     return v.phys;
 }
 

@@ -43,6 +43,8 @@ public:
     // the next function's virtual registers afresh. Spill slots go at [rsp + scratch_bytes,
     // rsp + the result): the stack bytes the function needs, rsp 64-byte aligned.
     uint32_t allocate(asmjit::x86::Builder& b, asmjit::BaseNode* first, uint32_t scratch_bytes);
+    // The callee-saved registers (r13-r15, by id bit) the last function allocated uses.
+    uint32_t callee_saved_used() const { return used_gp_ & 0xe000u; }
 
 private:
     enum class Kind : uint8_t { Plain, Label, Jump, Branch, Call };
@@ -122,6 +124,7 @@ private:
     std::vector<uint32_t> pin_ends_;  // the same by last use
     size_t next_start_ = 0, next_end_ = 0;
     uint32_t cur_pos_ = 0; // the instruction being allocated
+    uint32_t used_gp_ = 0; // general registers handed out in this function
     uint32_t stack_top_ = 0;
     std::vector<int32_t> free_homes_[2]; // homes of dead locals: vector-sized, 8-byte
 };

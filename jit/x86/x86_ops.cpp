@@ -11,7 +11,7 @@ using namespace asmjit;
 using namespace asmjit::x86;
 
 // Each function: its label, then (inserted when it ends, once the allocator knows the stack
-// it needs) the prologue.
+// and the registers it needs) the prologue; the epilogue after the exit label.
 void X86Ops::begin_function() {
     const Label entry = cc_.newLabel();
     functions_.push_back(entry);
@@ -24,10 +24,14 @@ void X86Ops::begin_function() {
 
 void X86Ops::end_function() {
     bind(exit_);
-    emit_epilogue();
     const uint32_t stack = ra_.allocate(cc_, function_start_, scratch_bytes_);
+    std::vector<Gp> saved{rbx, r12};
+    for (const Gp& r : {r13, r14, r15})
+        if (ra_.callee_saved_used() >> r.id() & 1) saved.push_back(r);
+    cc_.setCursor(cc_.lastNode()); // the allocator left it where it inserted last
+    emit_epilogue(saved);
     cc_.setCursor(function_start_);
-    emit_prologue(stack);
+    emit_prologue(saved, stack);
     cc_.setCursor(cc_.lastNode());
     stack_bytes_ += int(stack);
 }
@@ -36,21 +40,22 @@ void X86Ops::finish() {
     if (constants_label_.isValid()) cc_.embedConstPool(constants_label_, constants_);
 }
 
-// SysV: rbx, rbp and r12-r15 are the caller's. rbp keeps the entry rsp, so rsp can be
-// aligned to 64 for the spill slots (and stays 16-aligned for calls).
-void X86Ops::emit_prologue(uint32_t stack_bytes) {
+// SysV: rbx, rbp and r12-r15 are the caller's (rbx and r12 hold the arguments, r13-r15 are
+// saved when the allocator used them). rbp keeps the entry rsp, so rsp can be aligned to 64
+// for the spill slots (and stays 16-aligned for calls).
+void X86Ops::emit_prologue(const std::vector<Gp>& saved, uint32_t stack_bytes) {
     cc_.push(rbp);
     cc_.mov(rbp, rsp);
-    for (const Gp& r : {rbx, r12, r13, r14, r15}) cc_.push(r);
+    for (const Gp& r : saved) cc_.push(r);
     if (stack_bytes) cc_.sub(rsp, stack_bytes);
     cc_.and_(rsp, -64);
     cc_.mov(frame_, rdi);
     cc_.mov(state_, rsi);
 }
 
-void X86Ops::emit_epilogue() {
-    cc_.lea(rsp, ptr(rbp, -40));
-    for (const Gp& r : {r15, r14, r13, r12, rbx}) cc_.pop(r);
+void X86Ops::emit_epilogue(const std::vector<Gp>& saved) {
+    cc_.lea(rsp, ptr(rbp, -8 * int32_t(saved.size())));
+    for (size_t i = saved.size(); i-- > 0;) cc_.pop(saved[i]);
     cc_.pop(rbp);
     cc_.vzeroupper(); // no dirty upper halves into C++ (SSE code would pay for them)
     cc_.ret();

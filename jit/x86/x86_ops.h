@@ -104,8 +104,8 @@ private:
     Mem constant(const void* data, size_t bytes);
     // A block of the function's own stack (below the spill slots), 64-byte aligned.
     Mem stack_block(uint32_t bytes);
-    void emit_prologue(uint32_t stack_bytes);
-    void emit_epilogue();
+    void emit_prologue(const std::vector<Gp>& saved, uint32_t stack_bytes);
+    void emit_epilogue(const std::vector<Gp>& saved);
     void call(const void* fn);
     jit::Vec add(Vec v);
     jit::Mask add_vmask(Vec v); // AVX2: a ymm of 0 / ~0 lanes
