@@ -28,6 +28,9 @@ constexpr uint32_t kGpPinnable = 0xe000u;    // r13-r15: calls keep them
 // 1.314 / 1.330 / 1.383 / 1.531 M, plastic's 6 and 8 the least, 4 more).
 constexpr uint32_t kPinnedVec512 = 0xffffff00u; // zmm8-31
 constexpr uint32_t kPinnedVec256 = 0xfc00u;     // ymm10-15
+// AVX-512's masks live in k registers: a mask kept across labels (a loop's or a light's) would
+// otherwise be stored and reloaded at every label and branch.
+constexpr uint32_t kPinnedK = 0xf0u; // k4-k7
 
 size_t index_of(RegClass c) { return size_t(c); }
 
@@ -182,9 +185,11 @@ void RegAlloc::run(asmjit::x86::Builder& b) {
             release_all();
             // A path in may not have stored a pinned register at its last call: the next
             // call stores it again.
-            for (uint32_t bits = reserved_[index_of(RegClass::Vec)]; bits; bits &= bits - 1) {
-                const int32_t o = occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)];
-                if (o) vregs_[uint32_t(o - 1)].dirty = true;
+            for (size_t c : {index_of(RegClass::Vec), index_of(RegClass::K)}) {
+                for (uint32_t bits = reserved_[c]; bits; bits &= bits - 1) {
+                    const int32_t o = occupant_[c][std::countr_zero(bits)];
+                    if (o) vregs_[uint32_t(o - 1)].dirty = true;
+                }
             }
             break;
         case Kind::Jump:
@@ -219,7 +224,7 @@ void RegAlloc::pin_globals() {
                 grew = true;
             }
         }
-        if (v.cls != RegClass::K) pin_order_.push_back(id);
+        pin_order_.push_back(id);
     }
     // By last use, each to the register free at its first use that was busy the longest (the
     // greedy that pins the most ranges).
@@ -227,7 +232,7 @@ void RegAlloc::pin_globals() {
               [&](uint32_t a, uint32_t b) { return vregs_[a].last < vregs_[b].last; });
     int64_t busy_until[3][32];
     for (auto& c : busy_until) std::fill(c, c + 32, int64_t(-1));
-    const uint32_t pool[3] = {avx512_ ? kPinnedVec512 : kPinnedVec256, 0, kGpPinnable};
+    const uint32_t pool[3] = {avx512_ ? kPinnedVec512 : kPinnedVec256, kPinnedK, kGpPinnable};
     std::vector<uint32_t> pinned;
     for (uint32_t id : pin_order_) {
         VregState& v = vregs_[id];
@@ -273,11 +278,13 @@ void RegAlloc::end_pins(uint32_t pos) {
     }
 }
 
-// The call clobbered the pinned vector registers; spill_across_call stored them.
+// The call clobbered the pinned vector and k registers; spill_across_call stored them.
 void RegAlloc::reload_pins_after_call(asmjit::x86::Builder& b, BaseNode* call) {
-    for (uint32_t bits = reserved_[index_of(RegClass::Vec)]; bits; bits &= bits - 1) {
-        const int32_t o = occupant_[index_of(RegClass::Vec)][std::countr_zero(bits)];
-        if (o) reload(b, uint32_t(o - 1), call->next());
+    for (size_t c : {index_of(RegClass::Vec), index_of(RegClass::K)}) {
+        for (uint32_t bits = reserved_[c]; bits; bits &= bits - 1) {
+            const int32_t o = occupant_[c][std::countr_zero(bits)];
+            if (o) reload(b, uint32_t(o - 1), call->next());
+        }
     }
 }
 

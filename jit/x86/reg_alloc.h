@@ -9,7 +9,7 @@
 // regions, or read before it is written in its region (a loop-carried one), is global. A
 // global gets a register of its own from its first to its last use, stretched over every loop
 // it overlaps (a jump back to an earlier label), while the class has one to spare
-// (kPinnedVec512, kPinnedVec256, r13-r15): no other value uses it there, so it holds the global on every path.
+// (kPinnedVec512, kPinnedVec256, kPinnedK, r13-r15): no other value uses it there, so it holds the global on every path.
 // Around a call the pinned register is stored and reloaded. A global left without one has a
 // home on the stack and is stored there, when a register holds a newer value, before every
 // label, jump and branch; after a label or jump no register holds anything else. Calls
