@@ -1,4 +1,4 @@
-// Each thread keeps one asmjit CodeHolder and Compiler between compiles (x86_jit.cpp): the
+// Each thread keeps one asmjit CodeHolder and Builder between compiles (x86_jit.cpp): the
 // shaders compiled one after another, or on several threads at once, must stay independent,
 // and a compile that fails must leave nothing behind for the next one.
 #include "jit/x86/test_support.h"
@@ -68,7 +68,7 @@ TEST_P(CompilerReuseTest, AFailedCompileLeavesNothingBehind) {
     std::vector<std::string> errors;
     const size_t good_size = Shader::compile(good, GetParam(), errors)->code_size();
     // The same shader with an operand naming no value: the lowering fails halfway through
-    // its body, with the Compiler holding an unfinished function.
+    // its body, with the Builder holding an unfinished function.
     ir::Function bad = good;
     for (ir::Inst& inst : bad.body.insts)
         if (!inst.ops.empty()) {
