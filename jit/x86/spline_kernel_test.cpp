@@ -28,12 +28,7 @@ const char* const kShaders[] = {
 class SplineKernelJitTest : public ::testing::TestWithParam<Target> {};
 
 TEST_P(SplineKernelJitTest, BitExactWithTheInterpreter) {
-    if (!cpu_has(GetParam())) GTEST_SKIP() << "this CPU has no " << target_name(GetParam());
-    const Batch batch = cli::make_grid<float>({37, 11});
-    for (const char* src : kShaders) {
-        ir::Function fn = compile_shader(src);
-        EXPECT_EQ(differential(fn, GetParam(), batch, {}, 0), "") << src;
-    }
+    expect_bit_exact(kShaders, GetParam(), cli::make_grid<float>({37, 11}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, SplineKernelJitTest, ::testing::ValuesIn(kTargets),

@@ -103,4 +103,14 @@ inline std::string differential(const ir::Function& fn, Target t, const Batch& b
     return d;
 }
 
+// Each shader of `sources` on `batch` through the interpreter and target t, bit for bit; skips
+// the test when this CPU lacks t.
+template <size_t N> void expect_bit_exact(const char* const (&sources)[N], Target t, const Batch& batch) {
+    if (!cpu_has(t)) GTEST_SKIP() << "this CPU has no " << target_name(t);
+    for (const char* src : sources) {
+        ir::Function fn = compile_shader(src);
+        EXPECT_EQ(differential(fn, t, batch, {}, 0), "") << src;
+    }
+}
+
 } // namespace sljit::x86::testing
