@@ -77,6 +77,19 @@ bool Parser::at_type_keyword(size_t ahead) const {
 
 namespace {
 
+// `color light = …` (IDscartissue in the RenderMan Repository): the shader-kind words name
+// variables where a name is expected, as the SL compilers those shaders were written for let
+// them; as a shader's kind they come first at file scope, as message passing before a '('.
+bool is_shader_kind_word(TokenKind kind) {
+    switch (kind) {
+    case TokenKind::KwSurface: case TokenKind::KwDisplacement: case TokenKind::KwLight:
+    case TokenKind::KwVolume: case TokenKind::KwImager: case TokenKind::KwTransformation:
+        return true;
+    default:
+        return false;
+    }
+}
+
 // A keyword spelled as a word (`light`, `surface`, `illuminance`), not an operator.
 bool is_keyword_word(TokenKind kind) {
     if (kind == TokenKind::Identifier) return false;
@@ -95,7 +108,7 @@ bool Parser::at_decl_start() const {
         return true;
     default:
         if (!at_type_keyword()) return false;
-        if (peek(1).kind == TokenKind::Identifier) return true;
+        if (peek(1).kind == TokenKind::Identifier || is_shader_kind_word(peek(1).kind)) return true;
         // `float surface = 1;`: a declaration whose name is a keyword, reported as such.
         TokenKind after = peek(2).kind;
         return is_keyword_word(peek(1).kind) &&
@@ -181,8 +194,8 @@ void Parser::parse_declarators(const TypeSpec& spec, bool is_param, std::vector<
         d.detail = spec.detail;
         d.is_output = spec.is_output;
         d.is_extern = spec.is_extern;
-        if (!at(TokenKind::Identifier)) {
-            // `color light = …`: the shader-kind and statement words are reserved.
+        if (!at(TokenKind::Identifier) && !is_shader_kind_word(peek().kind)) {
+            // `float illuminance;`: the statement words are reserved.
             error_here(is_keyword_word(peek().kind)
                            ? "\"" + std::string(token_kind_name(peek().kind)) +
                                  "\" is a keyword and cannot name a variable"

@@ -246,15 +246,20 @@ ExprPtr Parser::parse_primary() {
     case TokenKind::KwLight:
     case TokenKind::KwVolume:
     case TokenKind::KwImager:
+    case TokenKind::KwTransformation:
         // The message-passing functions surface(), displacement(), … share the keywords.
         if (peek(1).kind == TokenKind::LParen) {
             std::string name = t.text;
             next();
             return parse_call(std::move(name), loc);
         }
-        error_here("expected an expression before " + describe(t));
-        next();
-        return error_expr(loc);
+        {
+            // A variable named by a shader-kind word (parser.cpp is_shader_kind_word).
+            auto e = std::make_unique<Expr>(ExprKind::Ident, loc);
+            e->name = t.text;
+            next();
+            return e;
+        }
     default:
         error_here("expected an expression before " + describe(t));
         // Do not consume a token that recovery needs to see.

@@ -1,12 +1,10 @@
-// A shader-kind or statement word used as a parameter or variable name (`color light = …`,
-// `float surface = 1;`): the error says the word is a keyword, not that a name or an
-// expression was expected.
+// A statement word used as a variable name (`float illuminance;`): the error says the word is
+// a keyword, not that a name or an expression was expected. The shader-kind words are
+// names there (kind_word_as_name.sl).
 //! test check
-surface keyword_as_name(color light = 1) {
-    float surface = 1, illuminance;
-    Ci = surface;
+surface keyword_as_name(float Kd = 1) {
+    float illuminance = Kd;
+    Ci = Kd;
 }
 
-//! expect: "keyword_as_name.sl", line 5: error: "light" is a keyword and cannot name a variable
-//! expect: "keyword_as_name.sl", line 6: error: "surface" is a keyword and cannot name a variable
-//! expect: "keyword_as_name.sl", line 7: error: expected an expression before 'surface'
+//! expect: "keyword_as_name.sl", line 6: error: "illuminance" is a keyword and cannot name a variable
