@@ -104,10 +104,6 @@ void Checker::check_ident(Expr& e, Scope& scope) {
         else if (is_other_kinds_global(e.name))
             error(e.loc, "\"" + e.name + "\" is not a global variable of " +
                              shader_kind_name(shader_kind_) + " shaders");
-        else if (e.name == "Ns" && shader_kind_ == ShaderKind::Light)
-            // Aqsis's and later PRMan's lights see the lit surface's normal; RI Spec's do not.
-            error(e.loc, "undefined variable \"Ns\" (the lit surface's normal, a light global "
-                         "of Aqsis and PRMan 11: not supported)");
         else
             error(e.loc, "undefined variable \"" + e.name + "\"");
         e.type = Type(BaseType::Error);

@@ -27,12 +27,15 @@ constexpr GlobalVar kSurface[] = {
     {"dPdtime", Vec, V, false},
 };
 
+// Lights of later renderers also see the lit surface's I and, as Ns, its shading normal
+// (Aqsis's lights, PRMan's from 11 on): their values where the light runs for a surface.
 constexpr GlobalVar kLight[] = {
     {"P", P, V, false},   {"dPdu", Vec, V, false}, {"dPdv", Vec, V, false}, {"N", N, V, false},
     {"Ng", N, V, false},  {"u", F, V, false},      {"v", F, V, false},      {"du", F, V, false},
     {"dv", F, V, false},  {"s", F, V, false},      {"t", F, V, false},      {"Ps", P, V, false},
     {"E", P, U, false},   {"L", Vec, V, true},     {"Cl", C, V, true},      {"Ol", C, V, true},
-    {"ncomps", F, U, false}, {"time", F, U, false}, {"dtime", F, U, false},
+    {"ncomps", F, U, false}, {"time", F, U, false}, {"dtime", F, U, false}, {"I", Vec, V, false},
+    {"Ns", N, V, false},
 };
 
 constexpr GlobalVar kDisplacement[] = {
@@ -71,7 +74,7 @@ constexpr GlobalVar kAny[] = {
     {"t", F, V, false},   {"L", Vec, V, true},     {"Cl", C, V, true},      {"Ol", C, V, true},
     {"I", Vec, V, false}, {"E", P, U, false},      {"Ci", C, V, true},      {"Oi", C, V, true},
     {"Ps", P, V, false},  {"alpha", F, V, true},   {"ncomps", F, U, false}, {"time", F, U, false},
-    {"dtime", F, U, false}, {"dPdtime", Vec, V, false},
+    {"dtime", F, U, false}, {"dPdtime", Vec, V, false}, {"Ns", N, V, false},
 };
 
 } // namespace

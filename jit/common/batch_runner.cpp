@@ -171,7 +171,7 @@ Inputs resolve_inputs(const ShaderProgram& p, Batch& batch) {
     const int w = p.layout.width;
     Inputs in;
     for (const BlockCopy& c : p.io.inputs) {
-        Batch::Variable* var = batch.find(p.fn.slots[c.slot].name);
+        Batch::Variable* var = batch.find(interp::batch_name_of_global(p.fn.slots[c.slot].name));
         for (int k = 0; k < c.comps; ++k) {
             if (var && !c.uniform) {
                 in.varying.push_back({var->data.data() + size_t(k) * batch.count(), c.offset + k * w * 4});

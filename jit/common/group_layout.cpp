@@ -3,6 +3,7 @@
 #include "jit/common/group_layout.h"
 
 #include "jit/common/batch_runner.h"
+#include "jit/interp/shader_io.h"
 
 #include <algorithm>
 
@@ -110,7 +111,8 @@ LightGlobal light_global(const ShaderProgram& p, GroupLayout& g, const ir::Funct
     }
     if (light_sets_itself(name)) return out;
     const int comps = ir::component_count(light.slots[id].type.kind);
-    const CallerGlobal c = g.caller_global(name, comps);
+    const std::string& caller_name = interp::batch_name_of_global(name); // Ns is the caller's N
+    const CallerGlobal c = g.caller_global(caller_name, comps);
     if (c.offset < 0) return out;
     out.from = c.offset;
     if (c.present >= 0) {
@@ -120,7 +122,7 @@ LightGlobal light_global(const ShaderProgram& p, GroupLayout& g, const ir::Funct
     out.source = LightGlobal::Source::CallerSlot;
     // The lights see only what the batch has: a global the caller wrote is still zero for
     // them when the batch lacks it.
-    if (stores_slot(p.fn, p.fn.find_slot(name))) out.present = g.presence(name);
+    if (stores_slot(p.fn, p.fn.find_slot(caller_name))) out.present = g.presence(caller_name);
     return out;
 }
 
@@ -134,6 +136,7 @@ bool layout_group(ShaderProgram& p, const std::vector<GroupShader>& lights, std:
         LightProgram& lp = p.lights.emplace_back();
         lp.program.fn = l.function;
         lp.program.init_once = initializers_run_once(l.function);
+        lp.program.entry_lanes_live = true; // run_light's callers test the region
         lp.params = l.params;
         if (!layout_frame(lp.program.fn, p.layout.width, lp.program.layout, error)) return false;
         lp.program.frame_bytes = lp.program.layout.total;

@@ -32,7 +32,7 @@ template <typename T>
 void read_global(const ir::Slot& slot, Value<T>& v, const BasicBatch<T>& batch,
                  std::vector<std::string>& errors) {
     if (!numeric(slot.type.kind) || slot.type.is_array()) return;
-    const auto* var = batch.find(slot.name);
+    const auto* var = batch.find(batch_name_of_global(slot.name));
     const int nc = v.comps();
     if (!var) {
         if (slot.name == "P") errors.push_back("batch has no variable P, which the shader reads");

@@ -19,6 +19,14 @@ std::vector<std::string> check_shader(const ir::Function& fn, const ParamMap& pa
 template <typename T>
 void load_globals(Executor<T>& ex, const BasicBatch<T>& batch, std::vector<std::string>& errors);
 
+// The batch (or caller's) variable a global reads: a light's Ns, the lit surface's shading
+// normal, is the N of the batch it runs on; every other global its own name. The JIT's inputs
+// resolve the same way.
+inline const std::string& batch_name_of_global(const std::string& global) {
+    static const std::string kN = "N";
+    return global == "Ns" ? kN : global;
+}
+
 // Runs the parameter initializers in slot order, each followed by its override. Throws
 // ExecError from the initializers; override mismatches are errors.
 template <typename T>
