@@ -315,6 +315,14 @@ constexpr BuiltinSpec kBuiltins[] = {
     {"color indirectdiffuse(point, normal, float, params)", kPure},
     {"color transmission(point, point, params)", kPure},
     {"float rayinfo(string, output any)", kPure},
+    // PRMan 13's point clouds and PRMan 12's bake files: nothing is written, and a cloud is
+    // never found (no point-cloud files here): bake3d gives 0, texture3d 0 with its "name",
+    // output pairs unchanged (jit/interp/builtins_renderer.cpp).
+    {"float bake3d(string, string, point, normal, params)", kPure},
+    {"float texture3d(string, point, normal, params)", kPure},
+    {"void bake(string, float, float, any)", kPure},
+    // PRMan's image-based indirectdiffuse(envmap, N): no prefiltered map, so black.
+    {"color indirectdiffuse(string, normal, params)", kPure},
     // BMRT's ray queries, in the empty world the lookups above also see (prelude.sl).
     {"float raylevel()", kPrelude},
     {"float isshadowray()", kPrelude},

@@ -93,9 +93,8 @@ bool is_query(const Overload& o) {
 const char* foreign_function(const std::string& name) {
     static const std::pair<const char*, const char*> kForeign[] = {
         {"photonmap", "PRMan 11 photon maps"},
-        {"subsurface", "PRMan 13 subsurface"},    {"bake3d", "PRMan 13 point-cloud baking"},
-        {"texture3d", "PRMan 13 point clouds"},   {"bake", "PRMan 12 baking"},
-        {"ptexture", "PRMan 15 Ptex"},            {"getlights", "RSL 2 shader objects"},
+        {"subsurface", "PRMan 13 subsurface"},    {"ptexture", "PRMan 15 Ptex"},
+        {"getlights", "RSL 2 shader objects"},
         {"resize", "PRMan 13 resizable arrays"},  {"push", "PRMan 13 resizable arrays"},
         {"pop", "PRMan 13 resizable arrays"},     {"shadingnormal", "PRMan 13"},
         {"getshader", "RSL 2 shader objects"},    {"bsdf", "3Delight BSDFs"},

@@ -1,10 +1,11 @@
 // What a shader asks of the renderer and its scene: attribute(), option(), rendererinfo(),
 // incident()/opposite(), depth(), trace(), occlusion(), indirectdiffuse(), transmission(),
-// rayinfo(). A run of the interpreter has no RenderMan scene around it (no RIB attributes or
-// options, no geometry to trace, no interior or exterior volumes), so these give what PRMan
+// rayinfo(), the point clouds of bake3d() and texture3d(). A run of the interpreter has no
+// RenderMan scene around it (no RIB attributes or options, no geometry to trace, no interior
+// or exterior volumes, no point-cloud files), so these give what PRMan
 // gives in an empty world: a lookup of a name nobody set fails (result 0, variable unchanged),
 // rays escape (trace is black, occlusion 0, indirectdiffuse black, transmission white), and
-// depth uses RI's default clipping range.
+// depth uses RI's default clipping range; no point cloud or bake file is written or read.
 #include "jit/interp/builtins.h"
 
 namespace sljit::interp {
@@ -86,9 +87,16 @@ template <typename T> void add_renderer_builtins(BuiltinTable<T>& t) {
         for (uint32_t i = 0; i < c.width(); ++i) c.result->set3(i, {T(1), T(1), T(1)});
     };
     t["rayinfo.f.sa"] = rayinfo<T>;
-    t["indirectdiffuse.c.pnf_p"] = [](CallCtx<T>& c) {
+    auto black = [](CallCtx<T>& c) {
         for (uint32_t i = 0; i < c.width(); ++i) c.result->set3(i, {T(0), T(0), T(0)});
     };
+    t["indirectdiffuse.c.pnf_p"] = black;
+    t["indirectdiffuse.c.sn_p"] = black; // the image-based form: no prefiltered map
+    // Point clouds and bake files: no file is written (bake3d answers 0, bake nothing) and
+    // none is read, so texture3d finds nothing: 0, its output variables unchanged.
+    t["bake3d.f.sspn_p"] = not_found<T>();
+    t["texture3d.f.spn_p"] = not_found<T>();
+    t["bake.x.sffa"] = [](CallCtx<T>&) {};
 }
 
 template void add_renderer_builtins<float>(BuiltinTable<float>&);
