@@ -32,6 +32,16 @@ size_t index_of(RegClass c) { return size_t(c); }
 
 } // namespace
 
+thread_local std::unique_ptr<RegAlloc::Tables> RegAlloc::idle_tables_;
+
+RegAlloc::RegAlloc(bool avx512)
+    : avx512_(avx512), tables_(idle_tables_ ? std::move(idle_tables_) : std::make_unique<Tables>()) {
+    vregs_.clear(); // a compile that failed midway left its function's
+    vregs_.reserve_more(4096);
+}
+
+RegAlloc::~RegAlloc() { idle_tables_ = std::move(tables_); }
+
 // The instructions in order, with the virtual registers each names and how; and each value's
 // first and last use, and whether it is global. Regions are split by labels and jumps: a
 // value is local when all its uses are in one region and the first writes it.

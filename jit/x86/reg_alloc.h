@@ -26,6 +26,7 @@
 #include <asmjit/x86.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace sljit::x86 {
@@ -34,9 +35,12 @@ enum class RegClass : uint8_t { Vec, K, Gp };
 
 class RegAlloc {
 public:
-    // Room for the virtual registers of a large shader group's function from the start, so
-    // the table is not copied as it grows.
-    explicit RegAlloc(bool avx512) : avx512_(avx512) { vregs_.reserve_more(4096); }
+    // The tables are the thread's from its last compile (their memory already faulted in);
+    // the first gets room for a large shader group's function, so it is not copied as it grows.
+    explicit RegAlloc(bool avx512);
+    ~RegAlloc();
+    RegAlloc(const RegAlloc&) = delete;
+    RegAlloc& operator=(const RegAlloc&) = delete;
 
     // Fresh virtual registers of the function being recorded (ymm or zmm, k, 64-bit gp).
     asmjit::x86::Vec new_vec() {
@@ -119,12 +123,25 @@ private:
 
     static constexpr uint32_t kNever = UINT32_MAX;
 
+    // The per-function tables, kept per thread between compiles like the Builder's zones
+    // (x86_jit.cpp): rust.sl's are ~1.5 MB, which a fresh allocation faulted in page by page
+    // at every compile. A nested compile on the same thread gets fresh ones.
+    struct Tables {
+        Records<VregState> vregs;
+        Records<Inst> insts;
+        Records<Use> uses;
+        Records<Ref> refs;
+        std::vector<uint32_t> scratch; // per vreg, the next read while scanning backwards
+    };
+    static thread_local std::unique_ptr<Tables> idle_tables_;
+
     bool avx512_;
-    Records<VregState> vregs_;
-    Records<Inst> insts_;
-    Records<Use> uses_;
-    Records<Ref> refs_;
-    std::vector<uint32_t> scratch_; // per vreg, the next read while scanning backwards
+    std::unique_ptr<Tables> tables_;
+    Records<VregState>& vregs_ = tables_->vregs;
+    Records<Inst>& insts_ = tables_->insts;
+    Records<Use>& uses_ = tables_->uses;
+    Records<Ref>& refs_ = tables_->refs;
+    std::vector<uint32_t>& scratch_ = tables_->scratch;
     int32_t occupant_[3][32] = {};   // per class and physical register: vreg + 1, 0 if free
     uint32_t occupied_[3] = {};      // per class: the registers holding a value
     uint32_t locked_[3] = {};        // registers the current instruction names
