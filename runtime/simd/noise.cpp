@@ -210,15 +210,18 @@ HWY_INLINE void lerp_pairs(VF w, VF (&value)[N], std::index_sequence<K...>) {
     ((value[K] = lerp<P>(w, value[2 * K], value[2 * K + 1])), ...);
 }
 
-// The corner values lerped pairwise along dimension Dim, then Dim + 1, … (value[0] is the
-// result). Expanded at compile time, not as a loop: GCC unrolls a loop with this bound only
-// after it has decided to keep `value` in memory.
-template <int D, int Dim, Precision P>
-HWY_INLINE void lerp_levels(const Corners<D>& c, VF (&value)[1 << D]) {
+// The corner values of each of N chains lerped pairwise along dimension Dim, then Dim + 1,
+// … (value[n][0] is chain n's result), a level of every chain before the next level.
+// Expanded at compile time, not as a loop: GCC unrolls a loop with this bound only after it
+// has decided to keep `value` in memory.
+template <int D, int Dim, Precision P, int N>
+HWY_INLINE void lerp_levels(const Corners<D>* const (&c)[N], VF (&value)[N][1 << D]) {
     if constexpr (Dim < D) {
         constexpr size_t kPairs = size_t(1) << (D - Dim - 1);
-        lerp_pairs<P>(fade<P>(c.frac[Dim]), value, std::make_index_sequence<kPairs>());
-        lerp_levels<D, Dim + 1, P>(c, value);
+#pragma GCC unroll 4
+        for (int n = 0; n < N; ++n)
+            lerp_pairs<P>(fade<P>(c[n]->frac[Dim]), value[n], std::make_index_sequence<kPairs>());
+        lerp_levels<D, Dim + 1, P, N>(c, value);
     }
 }
 
@@ -236,52 +239,72 @@ template <int D> HWY_INLINE VF corner_gradient(const Offsets<D>& o, int k, VU op
     return gradient_dot<D>(close_hash(open_hash), offset);
 }
 
-// One evaluation: the corner hashes share their prefixes (x-level hashes are computed once
-// per pair of corners), level by level so that each level's hashes are independent work for
-// the out-of-order core (the chain of multiplies is the kernel's latency). The last level's
-// hashes go straight into their corner's gradient, so at most half the hashes are live at a
-// time; then the corner values are lerped along x, y, z, w.
+// N evaluations side by side, chain n on corners *c[n] with seed kSeeds[n] (the components
+// of a triple noise): every step below is written once per chain in turn, so the out-of-order core always has N independent chains to work on where one
+// chain's multiplies would leave it waiting. Each chain's operations and their order are
+// those of one evaluation, so its bits are too.
+// Per chain, the corner hashes share their prefixes (x-level hashes are computed once per
+// pair of corners), level by level so that each level's hashes are independent work as
+// well. The last level's hashes go straight into their corner's gradient, so at most half
+// the hashes are live at a time; then the corner values are lerped along x, y, z, w.
 // The loops below are over compile-time counts; they are unrolled so the corner arrays
 // live in registers (GCC keeps them in memory otherwise).
-template <int D, Precision P, uint32_t kSeed> HWY_INLINE VF gradient_noise(const Corners<D>& c) {
+template <int D, Precision P, uint32_t... kSeeds, size_t... I>
+HWY_INLINE void gradient_noise_chains(const Corners<D>* const (&c)[sizeof...(kSeeds)],
+                                      VF (&result)[sizeof...(kSeeds)], std::index_sequence<I...>) {
+    constexpr int N = int(sizeof...(kSeeds));
     constexpr int kCorners = 1 << D, kHalf = kCorners / 2;
-    Offsets<D> o;
+    Offsets<D> o[N];
 #pragma GCC unroll 4
-    for (int d = 0; d < D; ++d) {
-        o.below[d] = c.frac[d];
-        o.above[d] = c.frac[d] - constant<1.0f>();
-    }
-    VF value[kCorners];
+    for (int n = 0; n < N; ++n)
+#pragma GCC unroll 4
+        for (int d = 0; d < D; ++d) {
+            o[n].below[d] = c[n]->frac[d];
+            o[n].above[d] = c[n]->frac[d] - constant<1.0f>();
+        }
+    VF value[N][kCorners];
     if constexpr (D == 1) {
-        value[0] = corner_gradient<D>(o, 0, first_step_open<kSeed>(c.lo[0]));
-        value[1] = corner_gradient<D>(o, 1, first_step_open<kSeed>(c.hi[0]));
+        ((value[I][0] = corner_gradient<D>(o[I], 0, first_step_open<kSeeds>(c[I]->lo[0]))), ...);
+        ((value[I][1] = corner_gradient<D>(o[I], 1, first_step_open<kSeeds>(c[I]->hi[0]))), ...);
     } else {
-        VU h[kHalf]; // open (lattice.h) hashes of the first D - 1 coordinates
-        h[1] = first_step_open<kSeed>(c.hi[0]);
-        h[0] = first_step_open<kSeed>(c.lo[0]);
+        VU h[N][kHalf]; // open (lattice.h) hashes of the first D - 1 coordinates
+        ((h[I][1] = first_step_open<kSeeds>(c[I]->hi[0])), ...);
+        ((h[I][0] = first_step_open<kSeeds>(c[I]->lo[0])), ...);
 #pragma GCC unroll 4
         for (int d = 1; d < D - 1; ++d)
 #pragma GCC unroll 8
-            for (int k = (1 << d) - 1; k >= 0; --k) {
-                h[k | (1 << d)] = next_step_open(h[k], c.hi[d]);
-                h[k] = next_step_open(h[k], c.lo[d]);
-            }
+            for (int k = (1 << d) - 1; k >= 0; --k)
+#pragma GCC unroll 4
+                for (int n = 0; n < N; ++n) {
+                    h[n][k | (1 << d)] = next_step_open(h[n][k], c[n]->hi[d]);
+                    h[n][k] = next_step_open(h[n][k], c[n]->lo[d]);
+                }
 #pragma GCC unroll 8
-        for (int k = 0; k < kHalf; ++k) {
-            value[k] = corner_gradient<D>(o, k, next_step_open(h[k], c.lo[D - 1]));
-            value[k + kHalf] = corner_gradient<D>(o, k + kHalf, next_step_open(h[k], c.hi[D - 1]));
-        }
+        for (int k = 0; k < kHalf; ++k)
+#pragma GCC unroll 4
+            for (int n = 0; n < N; ++n) {
+                value[n][k] = corner_gradient<D>(o[n], k, next_step_open(h[n][k], c[n]->lo[D - 1]));
+                value[n][k + kHalf] =
+                    corner_gradient<D>(o[n], k + kHalf, next_step_open(h[n][k], c[n]->hi[D - 1]));
+            }
     }
-    lerp_levels<D, 0, P>(c, value);
-    VF result = P == Precision::Fast ? hn::MulAdd(splat(kHalfRange[D]), value[0], splat(0.5f))
-                                     : constant<0.5f>() + constant<kHalfRange[D]>() * value[0];
-    return clamp(result, hn::Zero(DF()), constant<1.0f>());
+    lerp_levels<D, 0, P, N>(c, value);
+#pragma GCC unroll 4
+    for (int n = 0; n < N; ++n) {
+        VF r = P == Precision::Fast ? hn::MulAdd(splat(kHalfRange[D]), value[n][0], splat(0.5f))
+                                    : constant<0.5f>() + constant<kHalfRange[D]>() * value[n][0];
+        result[n] = clamp(r, hn::Zero(DF()), constant<1.0f>());
+    }
 }
 
-// in: D coordinates (then D periods for pnoise); out: 1 or 3 components (seeds 0, 1, 2).
+// in: D coordinates (then D periods for pnoise); out: 1 or 3 components (seeds 0, 1, 2),
+// evaluated as side-by-side chains.
 template <int D, Precision P, size_t... S>
 HWY_INLINE void store_components(const Corners<D>& c, float* out, std::index_sequence<S...>) {
-    (store_result(out, S, gradient_noise<D, P, ref::kNoiseSeeds[S]>(c)), ...);
+    const Corners<D>* const corners[] = {(void(S), &c)...};
+    VF result[sizeof...(S)];
+    gradient_noise_chains<D, P, ref::kNoiseSeeds[S]...>(corners, result, std::index_sequence<S...>());
+    (store_result(out, S, result[S]), ...);
 }
 
 template <int D, bool Periodic, int Components, Precision P>
