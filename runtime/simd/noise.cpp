@@ -240,9 +240,10 @@ template <int D> HWY_INLINE VF corner_gradient(const Offsets<D>& o, int k, VU op
 }
 
 // N evaluations side by side, chain n on corners *c[n] with seed kSeeds[n] (the components
-// of a triple noise): every step below is written once per chain in turn, so the out-of-order core always has N independent chains to work on where one
-// chain's multiplies would leave it waiting. Each chain's operations and their order are
-// those of one evaluation, so its bits are too.
+// of a triple noise): every step below is written once per chain in turn, so the
+// out-of-order core always has N independent chains to work on where one chain's multiplies
+// would leave it waiting. Each chain's operations and their order are those of one
+// evaluation, so its bits are too.
 // Per chain, the corner hashes share their prefixes (x-level hashes are computed once per
 // pair of corners), level by level so that each level's hashes are independent work as
 // well. The last level's hashes go straight into their corner's gradient, so at most half
