@@ -32,11 +32,16 @@ GatherParam gather_param(const std::string& name) {
     if (name == "ray:length") return {true, true, Type(BaseType::Float)};
     if (name == "ray:direction") return {true, true, Type(BaseType::Vector)};
     if (name == "ray:origin") return {true, true, Type(BaseType::Point)};
+    // A missed ray's lookup in "environmentmap" (PRMan 13): with no ray directions traced
+    // here they keep their values, like the hit outputs.
+    if (name == "environment:color") return {true, true, Type(BaseType::Color)};
+    if (name == "environment:direction") return {true, true, Type(BaseType::Vector)};
     for (const char* prefix : {"surface:", "displacement:", "primitive:", "attribute:"})
         if (has_prefix(name, prefix)) return {true, true, Type(BaseType::Error)};
     // Inputs that shape the rays (PRMan 11 to 13).
     for (const char* input : {"bias", "maxdist", "samplebase", "distribution", "label",
-                              "subset", "hitmode", "hitsides"})
+                              "subset", "hitmode", "hitsides", "environmentmap",
+                              "environmentspace"})
         if (name == input) return {true, false, Type(BaseType::Error)};
     return {};
 }
@@ -94,9 +99,10 @@ void Checker::check_gather(Stmt& s, Scope& scope) {
         if (!p.known) {
             warning(name.loc, "unknown gather parameter \"" + name.name +
                                   "\" (known: surface:…, displacement:…, primitive:…, "
-                                  "attribute:…, ray:length, ray:direction, ray:origin, bias, "
-                                  "maxdist, samplebase, distribution, label, subset, hitmode, "
-                                  "hitsides)");
+                                  "attribute:…, ray:length, ray:direction, ray:origin, "
+                                  "environment:color, environment:direction, bias, maxdist, "
+                                  "samplebase, distribution, label, subset, hitmode, hitsides, "
+                                  "environmentmap, environmentspace)");
             continue;
         }
         if (!p.output || value.type.is_error()) continue;

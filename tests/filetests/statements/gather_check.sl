@@ -20,7 +20,7 @@ surface gather_check() {
 
 //! expect: "gather_check.sl", line 9: shader "gather_check" - error: gather output "ray:length" is float, not color
 //! expect: "gather_check.sl", line 9: shader "gather_check" - error: gather output "surface:Ci" needs a variable to set
-//! expect: "gather_check.sl", line 10: shader "gather_check" - warning: unknown gather parameter "shadow:blur" (known: surface:…, displacement:…, primitive:…, attribute:…, ray:length, ray:direction, ray:origin, bias, maxdist, samplebase, distribution, label, subset, hitmode, hitsides)
+//! expect: "gather_check.sl", line 10: shader "gather_check" - warning: unknown gather parameter "shadow:blur" (known: surface:…, displacement:…, primitive:…, attribute:…, ray:length, ray:direction, ray:origin, environment:color, environment:direction, bias, maxdist, samplebase, distribution, label, subset, hitmode, hitsides, environmentmap, environmentspace)
 //! expect: "gather_check.sl", line 11: shader "gather_check" - error: cannot assign string to float "dist"
 //! expect: "gather_check.sl", line 15: shader "gather_check" - error: the category of gather must be a string, not float
 //! expect: "gather_check.sl", line 15: shader "gather_check" - error: the direction of gather must be a point or vector, not string
