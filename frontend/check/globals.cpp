@@ -29,8 +29,9 @@ constexpr GlobalVar kSurface[] = {
 
 // Lights of later renderers also see the lit surface's I and, as Ns, its shading normal
 // (Aqsis's lights, PRMan's from 11 on): their values where the light runs for a surface.
+// A light may normalize its N (BMRT's arealight.sl: N = normalize(N)), its own copy.
 constexpr GlobalVar kLight[] = {
-    {"P", P, V, false},   {"dPdu", Vec, V, false}, {"dPdv", Vec, V, false}, {"N", N, V, false},
+    {"P", P, V, false},   {"dPdu", Vec, V, false}, {"dPdv", Vec, V, false}, {"N", N, V, true},
     {"Ng", N, V, false},  {"u", F, V, false},      {"v", F, V, false},      {"du", F, V, false},
     {"dv", F, V, false},  {"s", F, V, false},      {"t", F, V, false},      {"Ps", P, V, false},
     {"E", P, U, false},   {"L", Vec, V, true},     {"Cl", C, V, true},      {"Ol", C, V, true},
