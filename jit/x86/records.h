@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <type_traits>
+#include <utility>
 
 namespace sljit::x86 {
 
@@ -40,6 +41,11 @@ public:
         return data_.get() + size_;
     }
     void added(uint32_t written) { size_ += written; }
+    void swap(Records& other) noexcept {
+        std::swap(data_, other.data_);
+        std::swap(size_, other.size_);
+        std::swap(capacity_, other.capacity_);
+    }
 
 private:
     void grow(uint32_t need) {

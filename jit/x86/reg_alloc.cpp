@@ -32,15 +32,23 @@ size_t index_of(RegClass c) { return size_t(c); }
 
 } // namespace
 
-thread_local std::unique_ptr<RegAlloc::Tables> RegAlloc::idle_tables_;
+thread_local RegAlloc::Tables RegAlloc::idle_tables_;
 
-RegAlloc::RegAlloc(bool avx512)
-    : avx512_(avx512), tables_(idle_tables_ ? std::move(idle_tables_) : std::make_unique<Tables>()) {
+RegAlloc::RegAlloc(bool avx512) : avx512_(avx512) {
+    swap_tables(idle_tables_);
     vregs_.clear(); // a compile that failed midway left its function's
     vregs_.reserve_more(4096);
 }
 
-RegAlloc::~RegAlloc() { idle_tables_ = std::move(tables_); }
+RegAlloc::~RegAlloc() { swap_tables(idle_tables_); }
+
+void RegAlloc::swap_tables(Tables& t) {
+    vregs_.swap(t.vregs);
+    insts_.swap(t.insts);
+    uses_.swap(t.uses);
+    refs_.swap(t.refs);
+    scratch_.swap(t.scratch);
+}
 
 // The instructions in order, with the virtual registers each names and how; and each value's
 // first and last use, and whether it is global. Regions are split by labels and jumps: a
@@ -73,61 +81,54 @@ void RegAlloc::scan(BaseNode* first, BaseNode* last) {
                 if (target < label_pos_.size() && label_pos_[target] >= 0)
                     loops_.emplace_back(uint32_t(label_pos_[target]), pos);
             }
-            // The registers it names, then merged into one use per virtual register.
-            struct Named {
-                uint32_t vreg;
-                uint32_t* id;
-                uint8_t access;
-            };
-            Named named[2 * Globals::kMaxOpCount + 1]; // a base and an index per operand, the mask
-            uint32_t count = 0;
-            const InstAccess access = access_of(*in);
-            for (uint32_t i = 0; i < op_count; ++i) {
-                Operand& op = ops[i];
-                if (op.isReg()) {
-                    const uint32_t vid = op.as<BaseReg>().id();
-                    if (Operand::isVirtId(vid))
-                        named[count++] = Named{Operand::virtIdToIndex(vid), &op._baseId, operand_access(access, i)};
-                } else if (op.isMem()) {
-                    const asmjit::x86::Mem& m = op.as<asmjit::x86::Mem>();
-                    if (m.hasBaseReg() && Operand::isVirtId(m.baseId()))
-                        named[count++] = Named{Operand::virtIdToIndex(m.baseId()), &op._baseId, kRead};
-                    if (m.hasIndexReg() && Operand::isVirtId(m.indexId()))
-                        named[count++] = Named{Operand::virtIdToIndex(m.indexId()), &op._data[Operand::kDataMemIndexId], kRead};
-                }
-            }
-            if (in->hasExtraReg() && Operand::isVirtId(in->extraReg().id()))
-                named[count++] = Named{Operand::virtIdToIndex(in->extraReg().id()), &in->extraReg()._id, access.mask};
+            // The registers it names (a base and an index per operand, the mask), each merged
+            // into one use per virtual register as it is found.
+            constexpr uint32_t kMaxNamed = 2 * Globals::kMaxOpCount + 1;
             const uint32_t first_use = uses_.size(), first_ref = refs_.size();
-            uses_.room(count);
+            uses_.room(kMaxNamed);
             Use* const uses = uses_.begin(); // plain pointers: stores of bytes alias the tables' own
-            Ref* const refs = refs_.room(count);
-            uint32_t end_use = first_use;
-            for (uint32_t k = 0; k < count; ++k) {
-                const Named& r = named[k];
-                VregState& v = vregs[r.vreg];
+            Ref* const refs = refs_.room(kMaxNamed);
+            uint32_t end_use = first_use, count = 0;
+            auto name = [&](uint32_t virt_id, uint32_t* field, uint8_t access) {
+                const uint32_t vreg = Operand::virtIdToIndex(virt_id);
+                VregState& v = vregs[vreg];
                 uint32_t u = end_use;
                 if (v.seen && v.last == pos) {
                     // Named twice here: one use, the accesses merged (a first use that reads
                     // makes the value global, as below).
                     u = first_use;
-                    while (uses[u].vreg != r.vreg) ++u;
-                    uses[u].access |= r.access;
-                    if (v.first == pos && (r.access & kRead)) v.global = true;
+                    while (uses[u].vreg != vreg) ++u;
+                    uses[u].access |= access;
+                    if (v.first == pos && (access & kRead)) v.global = true;
                 } else {
-                    uses[end_use++] = Use{r.vreg, kNever, r.access, -1};
+                    uses[end_use++] = Use{vreg, kNever, access, -1};
                     if (!v.seen) {
                         v.seen = true;
                         v.first = pos;
                         v.region = region;
-                        if (r.access & kRead) v.global = true;
+                        if (access & kRead) v.global = true;
                     } else if (v.region != region) {
                         v.global = true;
                     }
                     v.last = pos;
                 }
-                refs[k] = Ref{r.id, u};
+                refs[count++] = Ref{field, u};
+            };
+            const InstAccess access = access_of(*in);
+            for (uint32_t i = 0; i < op_count; ++i) {
+                Operand& op = ops[i];
+                if (op.isReg()) {
+                    const uint32_t vid = op.as<BaseReg>().id();
+                    if (Operand::isVirtId(vid)) name(vid, &op._baseId, operand_access(access, i));
+                } else if (op.isMem()) {
+                    const asmjit::x86::Mem& m = op.as<asmjit::x86::Mem>();
+                    if (m.hasBaseReg() && Operand::isVirtId(m.baseId())) name(m.baseId(), &op._baseId, kRead);
+                    if (m.hasIndexReg() && Operand::isVirtId(m.indexId()))
+                        name(m.indexId(), &op._data[Operand::kDataMemIndexId], kRead);
+                }
             }
+            if (in->hasExtraReg() && Operand::isVirtId(in->extraReg().id()))
+                name(in->extraReg().id(), &in->extraReg()._id, access.mask);
             uses_.added(end_use - first_use);
             refs_.added(count);
             insts_.reserve_more(1);

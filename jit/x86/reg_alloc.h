@@ -26,7 +26,6 @@
 #include <asmjit/x86.h>
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace sljit::x86 {
@@ -125,23 +124,24 @@ private:
 
     // The per-function tables, kept per thread between compiles like the Builder's zones
     // (x86_jit.cpp): rust.sl's are ~1.5 MB, which a fresh allocation faulted in page by page
-    // at every compile. A nested compile on the same thread gets fresh ones.
+    // at every compile. A compile swaps them in and out (direct members: no indirection per
+    // access); a nested compile on the same thread gets the empty ones.
     struct Tables {
         Records<VregState> vregs;
         Records<Inst> insts;
         Records<Use> uses;
         Records<Ref> refs;
-        std::vector<uint32_t> scratch; // per vreg, the next read while scanning backwards
+        std::vector<uint32_t> scratch;
     };
-    static thread_local std::unique_ptr<Tables> idle_tables_;
+    static thread_local Tables idle_tables_;
+    void swap_tables(Tables& t);
 
     bool avx512_;
-    std::unique_ptr<Tables> tables_;
-    Records<VregState>& vregs_ = tables_->vregs;
-    Records<Inst>& insts_ = tables_->insts;
-    Records<Use>& uses_ = tables_->uses;
-    Records<Ref>& refs_ = tables_->refs;
-    std::vector<uint32_t>& scratch_ = tables_->scratch;
+    Records<VregState> vregs_;
+    Records<Inst> insts_;
+    Records<Use> uses_;
+    Records<Ref> refs_;
+    std::vector<uint32_t> scratch_; // per vreg, the next read while scanning backwards
     int32_t occupant_[3][32] = {};   // per class and physical register: vreg + 1, 0 if free
     uint32_t occupied_[3] = {};      // per class: the registers holding a value
     uint32_t locked_[3] = {};        // registers the current instruction names
