@@ -1,6 +1,6 @@
 // The gradient sets of runtime/ref/noise.cpp as lane tables, for targets whose permutes index
-// a whole set at once: AVX-512 (vpermps: 16 entries, vpermt2ps: 32) for 2-D, 3-D and 4-D,
-// AVX2 (vpermps: 8 entries) for 2-D. g·d is then the reference's own sum, in its order: the
+// a set in few instructions: AVX-512 (vpermps: 16 entries, vpermt2ps: 32) for 2-D, 3-D and
+// 4-D, AVX2 (vpermps: 8 entries) for 2-D and, as two halves and a blend, 3-D. g·d is then the reference's own sum, in its order: the
 // first product, then one fused multiply-add per further coordinate. Each product is exact
 // (g is 0, ±1 or ±2), so a fused multiply-add rounds exactly as the reference's add of that
 // product does: the bits are the reference's, signs of zero included, in fewer instructions
@@ -14,7 +14,7 @@ namespace sljit::rt::HWY_NAMESPACE {
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
 template <int D> inline constexpr bool kTableGradients = D >= 2;
 #elif HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
-template <int D> inline constexpr bool kTableGradients = D == 2;
+template <int D> inline constexpr bool kTableGradients = D == 2 || D == 3;
 #else
 template <int D> inline constexpr bool kTableGradients = false;
 #endif
@@ -51,36 +51,40 @@ constexpr GradientTables make_gradient_tables() {
 
 inline constexpr GradientTables kGradientTables = make_gradient_tables();
 
+// Entry h mod kEntries of a table of 16 (or 32) floats whose first kEntries are distinct and
+// repeat after.
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-// Entry h mod 16 of a 16-lane table (vpermps reads the low four bits of each index).
-HWY_INLINE VF table_lookup(const float (&table)[16], VU h) {
-    return VF{_mm512_permutexvar_ps(h.raw, hn::Load(DF(), table).raw)};
-}
-// Entry h mod 32 of a 32-entry table (vpermt2ps: the low five bits).
-HWY_INLINE VF table_lookup(const float (&table)[32], VU h) {
+// vpermps reads the low four bits of each index, vpermt2ps the low five.
+template <int kEntries> HWY_INLINE VF table_lookup(const float* table, VU h) {
+    if constexpr (kEntries <= 16) return VF{_mm512_permutexvar_ps(h.raw, hn::Load(DF(), table).raw)};
     return VF{_mm512_permutex2var_ps(hn::Load(DF(), table).raw, h.raw, hn::Load(DF(), table + 16).raw)};
 }
 #elif HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
-// Entry h mod 8 (vpermps reads the low three bits of each index).
-HWY_INLINE VF table_lookup(const float (&table)[16], VU h) {
-    return VF{_mm256_permutevar8x32_ps(hn::Load(DF(), table).raw, h.raw)};
+// vpermps reads the low three bits of each index; 16 entries take one permute per half and
+// a blend on bit 3 (vblendvps reads only the sign bit).
+template <int kEntries> HWY_INLINE VF table_lookup(const float* table, VU h) {
+    const __m256 low = _mm256_permutevar8x32_ps(hn::Load(DF(), table).raw, h.raw);
+    if constexpr (kEntries <= 8) return VF{low};
+    const __m256 high = _mm256_permutevar8x32_ps(hn::Load(DF(), table + 8).raw, h.raw);
+    return VF{_mm256_blendv_ps(low, high, _mm256_castsi256_ps(_mm256_slli_epi32(h.raw, 28)))};
 }
 #endif
 
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
 // g·d for the corner hash h: ((g0·d0 + g1·d1) + g2·d2) + g3·d3 as ref::gradient_dot sums it.
-template <int D, size_t N> HWY_INLINE VF table_gradient_dot(const float (&table)[D][N], VU h, const VF (&d)[D]) {
-    VF sum = table_lookup(table[0], h) * d[0];
+template <int kEntries, int D, size_t N>
+HWY_INLINE VF table_gradient_dot(const float (&table)[D][N], VU h, const VF (&d)[D]) {
+    VF sum = table_lookup<kEntries>(table[0], h) * d[0];
 #pragma GCC unroll 4
     for (int k = 1; k < D; ++k)
-        sum = hn::MulAdd(table_lookup(table[k], h), d[k], sum);
+        sum = hn::MulAdd(table_lookup<kEntries>(table[k], h), d[k], sum);
     return sum;
 }
 
 template <int D> HWY_INLINE VF table_gradient_dot(VU h, const VF (&d)[D]) {
-    if constexpr (D == 2) return table_gradient_dot<2>(kGradientTables.g2, h, d);
-    else if constexpr (D == 3) return table_gradient_dot<3>(kGradientTables.g3, h, d);
-    else return table_gradient_dot<4>(kGradientTables.g4, h, d);
+    if constexpr (D == 2) return table_gradient_dot<8>(kGradientTables.g2, h, d);
+    else if constexpr (D == 3) return table_gradient_dot<16>(kGradientTables.g3, h, d);
+    else return table_gradient_dot<32>(kGradientTables.g4, h, d);
 }
 #endif
 

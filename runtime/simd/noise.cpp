@@ -113,33 +113,12 @@ template <uint32_t kBits> HWY_INLINE MF bits_clear(VU h) {
     return to_float_mask(hn::And(h, splat_u32(kBits)) == hn::Zero(DU()));
 }
 
-#if HWY_TARGET == HWY_AVX2
-// Bit kBit of h moved to the sign bit, for blendvps (which reads only the sign bit: AVX2 has
-// no mask registers, so the shift is the whole test).
-template <int kBit> HWY_INLINE VF bit_at_sign(VU h) {
-    return hn::BitCast(DF(), hn::ShiftLeft<31 - kBit>(h));
-}
-
-// Sign bit of `bit` set ? yes : no, as one vblendvps written out: GCC rewrites the intrinsic
-// into a compare first when several blends share a mask, and merges nested ones into mask
-// logic (about five instructions where one blend does).
-HWY_INLINE VF select_on_sign(VF bit, VF yes, VF no) {
-    __m256 r;
-    asm("vblendvps %3, %2, %1, %0" : "=x"(r) : "x"(no.raw), "xm"(yes.raw), "x"(bit.raw));
-    return VF{r};
-}
-
-template <int kBit> HWY_INLINE VF select_on_bit(VU h, VF yes, VF no) {
-    return select_on_sign(bit_at_sign<kBit>(h), yes, no);
-}
-#else
 // Bit kBit of h ? yes : no (NEON's cmtst, AVX-512's vptestmd: one instruction).
 template <int kBit> HWY_INLINE VF select_on_bit(VU h, VF yes, VF no) {
     return hn::IfThenElse(to_float_mask(hn::TestBit(h, splat_u32(1u << kBit))), yes, no);
 }
-#endif
 
-// g·d for the corner hash h: by table where the target permutes a whole set
+// g·d for the corner hash h: by table where the target looks a set up in a few permutes
 // (gradient_tables.h), else the gradient sets of ref/noise.cpp in branch-free form. Products
 // with ±1 and ±2 are exact and zero terms only change the sign of a zero sum, which the final
 // 0.5 + … removes, so the sums round exactly as the reference's table form does.
@@ -161,21 +140,11 @@ template <int D> HWY_INLINE VF gradient_dot(VU h, const VF (&d)[D]) {
     } else if constexpr (D == 3) {
         // Perlin 2002: u = h < 8 ? x : y, v = h < 4 ? y : (h == 12 || h == 14 ? x : z), with h
         // its low four bits; bits 0 and 1 negate u and v.
-#if HWY_TARGET == HWY_AVX2
-        // v as a tree of blends on three shifted copies of h: bit 2 ? (bit 3 ? (bit 0 ? z : x)
-        // : z) : (bit 3 ? z : y). The bit-0 copy is also u's sign.
-        const VF bit0 = bit_at_sign<0>(h), bit2 = bit_at_sign<2>(h), bit3 = bit_at_sign<3>(h);
-        VF u = select_on_sign(bit3, d[1], d[0]);
-        VF v_bit2 = select_on_sign(bit3, select_on_sign(bit0, d[2], d[0]), d[2]);
-        VF v = select_on_sign(bit2, v_bit2, select_on_sign(bit3, d[2], d[1]));
-        return flip_sign(u, hn::BitCast(DU(), bit0)) + flip_sign_by_bit<1>(v, h);
-#else
         VF u = select_on_bit<3>(h, d[1], d[0]);
         MF v_is_y = bits_clear<12>(h);
         MF v_is_x = to_float_mask(hn::And(h, splat_u32(13)) == splat_u32(12));
         VF v = hn::IfThenElse(v_is_y, d[1], hn::IfThenElse(v_is_x, d[0], d[2]));
         return flip_sign_by_bit<0>(u, h) + flip_sign_by_bit<1>(v, h);
-#endif
     } else {
         // The 4-cube's edge midpoints: coordinate (h >> 3) & 3 is zero; the other three, in
         // order, get the signs of bits 0, 1, 2.
