@@ -323,6 +323,10 @@ constexpr BuiltinSpec kBuiltins[] = {
     {"void bake(string, float, float, any)", kPure},
     // PRMan's image-based indirectdiffuse(envmap, N): no prefiltered map, so black.
     {"color indirectdiffuse(string, normal, params)", kPure},
+    // PRMan 11's photon-map lookup and PRMan 13's point-based subsurface scattering read
+    // files that are never found here: black, as for a missing map.
+    {"color photonmap(string, point, normal, params)", kPure},
+    {"color subsurface(point, normal, params)", kPure},
     // BMRT's ray queries, in the empty world the lookups above also see (prelude.sl).
     {"float raylevel()", kPrelude},
     {"float isshadowray()", kPrelude},
@@ -330,6 +334,7 @@ constexpr BuiltinSpec kBuiltins[] = {
     {"color visibility(point, point)", kPrelude},
     {"float rayhittest(point, vector, output point, output vector)", kPrelude},
     {"color caustic(point, normal)", kPrelude},
+    {"normal shadingnormal(normal)", kPrelude | kReadsGlobals}, // PRMan 13
     {"float fulltrace(point, vector, output color, output float, output point, output vector, "
      "output point, output vector)",
      kPrelude},

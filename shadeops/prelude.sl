@@ -145,6 +145,13 @@ float rayhittest(point from; vector dir; output point Phit; output vector Nhit)
     return 1.0e30;
 }
 
+/* PRMan 13's shading normal: the normal itself turned toward the viewer, as for a two-sided
+ * surface (RI's default Sides 2). */
+normal shadingnormal(normal n)
+{
+    return faceforward(normalize(n), I, n);
+}
+
 /* BMRT's (and PRMan 11's) photon-map caustics: with nothing to focus light, none arrives. */
 color caustic(point pos; normal Nn)
 {

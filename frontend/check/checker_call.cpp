@@ -92,12 +92,10 @@ bool is_query(const Overload& o) {
 // Calls of later renderers that real shaders make, for a diagnostic that says why.
 const char* foreign_function(const std::string& name) {
     static const std::pair<const char*, const char*> kForeign[] = {
-        {"photonmap", "PRMan 11 photon maps"},
-        {"subsurface", "PRMan 13 subsurface"},    {"ptexture", "PRMan 15 Ptex"},
-        {"getlights", "RSL 2 shader objects"},
+        {"ptexture", "PRMan 15 Ptex"},            {"getlights", "RSL 2 shader objects"},
         {"resize", "PRMan 13 resizable arrays"},  {"push", "PRMan 13 resizable arrays"},
-        {"pop", "PRMan 13 resizable arrays"},     {"shadingnormal", "PRMan 13"},
-        {"getshader", "RSL 2 shader objects"},    {"bsdf", "3Delight BSDFs"},
+        {"pop", "PRMan 13 resizable arrays"},     {"getshader", "RSL 2 shader objects"},
+        {"bsdf", "3Delight BSDFs"},
     };
     for (const auto& [fn, origin] : kForeign)
         if (name == fn) return origin;

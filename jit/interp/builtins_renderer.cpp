@@ -92,6 +92,8 @@ template <typename T> void add_renderer_builtins(BuiltinTable<T>& t) {
     };
     t["indirectdiffuse.c.pnf_p"] = black;
     t["indirectdiffuse.c.sn_p"] = black; // the image-based form: no prefiltered map
+    t["photonmap.c.spn_p"] = black;      // no photon map file
+    t["subsurface.c.pn_p"] = black;      // no point cloud of irradiance
     // Point clouds and bake files: no file is written (bake3d answers 0, bake nothing) and
     // none is read, so texture3d finds nothing: 0, its output variables unchanged.
     t["bake3d.f.sspn_p"] = not_found<T>();
