@@ -58,7 +58,11 @@ LightGeometryOps::Triple LightGeometryOps::solar_direction(const Triple& R, cons
 }
 
 Mask LightGeometryOps::in_cone(const Triple& d, const Triple& unit_axis, Vec cos_angle) {
-    return m_.ge(m_.dot(m_.normalize(triple(d)), triple(unit_axis)), cos_angle);
+    return unit_in_cone(normalize(d), unit_axis, cos_angle);
+}
+
+Mask LightGeometryOps::unit_in_cone(const Triple& unit_d, const Triple& unit_axis, Vec cos_angle) {
+    return m_.ge(m_.dot(triple(unit_d), triple(unit_axis)), cos_angle);
 }
 
 } // namespace sljit::jit

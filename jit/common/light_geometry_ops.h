@@ -27,6 +27,8 @@ public:
     Triple solar_direction(const Triple& R, const Triple& axis, float angle);
     // Whether d lies within the cone of a unit axis and an angle's cosine.
     Mask in_cone(const Triple& d, const Triple& unit_axis, Vec cos_angle);
+    // The same test for d already normalized.
+    Mask unit_in_cone(const Triple& unit_d, const Triple& unit_axis, Vec cos_angle);
 
 private:
     V3 perpendicular(const V3& unit);

@@ -15,10 +15,19 @@ public:
         : ops_(ops), surface_(surface), light_(light), base_(surface.lights[light].base) {}
 
     int width() const override { return ops_.width(); }
-    // The light's `return` leaves the inlined code, not the surface's function.
-    void begin_function() override { exit_ = ops_.new_label(); }
-    void end_function() override { ops_.bind(exit_); }
-    Label exit_label() override { return exit_; }
+    // The light's `return` leaves the inlined code, not the surface's function. Its end is
+    // bound only when something jumps there: a bind ends the emitter's value numbering.
+    void begin_function() override {
+        exit_ = ops_.new_label();
+        exit_used_ = false;
+    }
+    void end_function() override {
+        if (exit_used_) ops_.bind(exit_);
+    }
+    Label exit_label() override {
+        exit_used_ = true;
+        return exit_;
+    }
 
     Vec broadcast(float x) override { return ops_.broadcast(x); }
     Vec load(int32_t offset) override { return ops_.load(base_ + offset); }
@@ -81,6 +90,7 @@ private:
     uint32_t light_;
     int32_t base_;
     Label exit_;
+    bool exit_used_ = false;
 };
 
 } // namespace sljit::jit

@@ -202,9 +202,20 @@ bool Lowering::lower_unanswered_message(const ir::Inst& inst) {
     return true;
 }
 
+bool Lowering::lower_known_unit(const ir::Inst& inst) {
+    if (unit_light_dir_.empty() || inst.name.rfind("normalize.", 0) != 0 || inst.ops.size() != 1) return false;
+    const ValueRegs& v = regs(inst.ops[0]);
+    if (v.is_const || v.comps.size() != 3) return false;
+    for (size_t c = 0; c < 3; ++c)
+        if (v.comps[c].id != light_dir_[c].id) return false;
+    set_vecs(inst, unit_light_dir_);
+    return true;
+}
+
 void Lowering::lower_call(const ir::Inst& inst) {
-    if (lower_inline_builtin(inst) || lower_unanswered_message(inst) || lower_kernel_call(inst) ||
-        lower_space_transform(inst) || lower_spline_kernel(inst) || lower_filterstep_kernel(inst))
+    if (lower_known_unit(inst) || lower_inline_builtin(inst) || lower_unanswered_message(inst) ||
+        lower_kernel_call(inst) || lower_space_transform(inst) || lower_spline_kernel(inst) ||
+        lower_filterstep_kernel(inst))
         return;
     const auto& table = interp::builtin_table<float>();
     auto it = table.find(inst.name);

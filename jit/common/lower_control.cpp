@@ -53,10 +53,17 @@ void Lowering::lower_loop(const ir::Inst& inst) {
 // group (FrameLayout::lit, light_dir).
 void Lowering::lower_lighting(const ir::Inst& inst) {
     if (inst.op == Opcode::Illuminance) return lower_illuminance(inst);
-    Label skip = ops_.new_label();
     const bool has_region = inst.mask != ir::kNoValue;
     Mask region = has_region ? mask(inst.mask) : entry_mask();
-    ops_.branch_if_none(region, skip);
+    // No test, and no join after it (which ends the emitter's value numbering), when the
+    // entry lanes are known live.
+    const bool entry_region = !has_region || regs(inst.mask).is_entry;
+    const bool test_region = !entry_region || !program_.entry_lanes_live;
+    Label skip;
+    if (test_region) {
+        skip = ops_.new_label();
+        ops_.branch_if_none(region, skip);
+    }
     const int32_t lane = layout_.lane_bytes();
     auto reflection = [&] {
         std::vector<Vec> r;
@@ -104,7 +111,7 @@ void Lowering::lower_lighting(const ir::Inst& inst) {
     light_mask_ = lit;
     lower_region(inst.regions[0]);
     light_mask_ = saved;
-    ops_.bind(skip);
+    if (test_region) ops_.bind(skip);
 }
 
 } // namespace sljit::jit

@@ -135,15 +135,21 @@ Mask Lowering::check_category(Ptr selector, uint32_t light, const std::string* k
 
 // A fresh run of light `l` on `region` (light_set.cpp shade) unless its last run covers
 // those lanes at the same position (and R, when it is part of the key: reflection_for_lights);
-// no cache when the code runs each light at most once per block.
+// no cache when the code runs each light at most once per block. The light's code runs on a
+// live region only (ShaderProgram::entry_lanes_live): `region_live` when the caller tested it.
 void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection,
-                         Mask region) {
+                         Mask region, bool region_live) {
     LightProgram& lp = program_.lights[l];
     const FrameLayout& ll = lp.program.layout;
     const int32_t lane = layout_.lane_bytes();
-    Label done = ops_.new_label();
-    if (!lights_may_rerun(fn_)) {
-        ops_.branch_if_none(region, done);
+    const bool cached = lights_may_rerun(fn_);
+    // No test, and no join after the light (a join ends the emitter's value numbering), when
+    // the caller tested the region and there is no cache.
+    const bool test = cached || !region_live;
+    Label done;
+    if (test) done = ops_.new_label();
+    if (!cached) {
+        if (test) ops_.branch_if_none(region, done);
     } else {
         Mask covered = ops_.load_mask(lp.cache_lanes);
         for (int c = 0; c < 3; ++c)
@@ -201,7 +207,7 @@ void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std
     if (!lp.program.init_once) light.lower_init(); // else once per batch (batch_runner.cpp)
     light.lower_body();
     for (const std::string& e : light.errors()) fail(e);
-    ops_.bind(done);
+    if (test) ops_.bind(done);
 }
 
 // illuminance([category,] position [, axis, angle]) (executor_lighting.cpp): for each light
@@ -249,7 +255,7 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
         Label next = ops_.new_label();
         if (runtime_selector && lp.category)
             ops_.branch_if_none(check_category(ptr(category), l, &*lp.category), next);
-        run_light(l, p, r, region);
+        run_light(l, p, r, region, true);
 
         const FrameLayout& ll = lp.program.layout;
         Mask on = ops_.mask_binary(MaskOp::And, ops_.load_mask(lp.base + ll.lit), region);
@@ -258,7 +264,11 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
                                   check_category(runtime_selector ? ptr(category) : ops_.const_ptr(selector), l, nullptr));
         std::vector<Vec> L;
         for (int c = 0; c < 3; ++c) L.push_back(ops_.unary(UnaryOp::Neg, ops_.load(lp.base + ll.light_dir + c * lane)));
-        if (cone) on = ops_.mask_binary(MaskOp::And, on, m.in_cone(L, unit_axis, cos_angle));
+        std::vector<Vec> unit_l;
+        if (cone) {
+            unit_l = m.normalize(L);
+            on = ops_.mask_binary(MaskOp::And, on, m.unit_in_cone(unit_l, unit_axis, cos_angle));
+        }
         ops_.branch_if_none(on, next);
 
         const SlotStorage* cl = light_v3(lp, "Cl");
@@ -278,11 +288,16 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
         }
         const Mask saved_mask = light_mask_;
         const int saved_light = current_light_;
+        std::vector<Vec> saved_dir = std::move(light_dir_), saved_unit = std::move(unit_light_dir_);
         light_mask_ = on;
         current_light_ = int(l);
+        light_dir_ = L;
+        unit_light_dir_ = std::move(unit_l);
         lower_region(inst.regions[0]);
         light_mask_ = saved_mask;
         current_light_ = saved_light;
+        light_dir_ = std::move(saved_dir);
+        unit_light_dir_ = std::move(saved_unit);
         ops_.bind(next);
     }
     ops_.bind(done);
@@ -356,7 +371,7 @@ void Lowering::lower_ambient(const ir::Inst& inst) {
         for (uint32_t l = 0; l < program_.lights.size(); ++l) {
             const LightProgram& lp = program_.lights[l];
             if (!lp.ambient) continue;
-            run_light(l, p, r, region);
+            run_light(l, p, r, region, false);
             if (const SlotStorage* cl = light_v3(lp, "Cl"))
                 for (int c = 0; c < 3; ++c)
                     sum[size_t(c)] = ops_.binary(BinaryOp::Add, sum[size_t(c)], ops_.load(lp.base + cl->offset + c * lane));

@@ -89,8 +89,10 @@ private:
     bool lower_group_call(const ir::Inst& inst); // true when it lowered the call
     void lower_lightsource(const ir::Inst& inst);
     void lower_ambient(const ir::Inst& inst);
-    // Light l's code on `region` at `position` (and R when it is part of the cache key).
-    void run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection, Mask region);
+    // Light l's code on `region` at `position` (and R when it is part of the cache key);
+    // region_live: the caller branched past it when no lane is live.
+    void run_light(uint32_t l, const std::vector<Vec>& position, const std::vector<Vec>& reflection, Mask region,
+                   bool region_live);
     std::vector<Vec> reflection_for_lights();
     // solar(axis, angle)'s L: inline when the angle is a constant (light_geometry_ops.h), else
     // the interpreter's formula on `lanes`. The cone test of illuminate and illuminance:
@@ -135,6 +137,9 @@ private:
     // inline_builtins.cpp: true when the callee was emitted inline.
     bool lower_inline_builtin(const ir::Inst& inst);
     bool lower_fresnel(const ir::Inst& inst);
+    // normalize() of a light's L inside its illuminance body: the unit L the cone test
+    // computed (lower_illuminance), the same bits. True when it answered the call.
+    bool lower_known_unit(const ir::Inst& inst);
 
     ShaderProgram& program_;
     const ir::Function& fn_;
@@ -148,6 +153,9 @@ private:
     std::vector<Label> fnblock_ends_;
     Mask light_mask_;            // mask.light of the lighting body being lowered
     int current_light_ = -1;     // the light whose illuminance body is being lowered
+    // In that body: the registers of the light's L and of normalize(L), when its cone test
+    // computed it (before the body, so it is valid everywhere in it).
+    std::vector<Vec> light_dir_, unit_light_dir_;
     // L, Cl and Ol are read only inside illuminance bodies (on the lanes each light sets),
     // so illuminance may store them on every lane.
     bool light_values_local_ = false;

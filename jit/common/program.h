@@ -124,6 +124,9 @@ struct ShaderProgram {
     // Then the function that runs them also computes the body's uniform values that only
     // depend on them, on constants and on uniform globals (FrameLayout::once).
     bool init_once = false;
+    // The code only runs with a live entry lane (a light inlined in its surface runs on a
+    // region its caller found live), so a region of the entry mask needs no emptiness test.
+    bool entry_lanes_live = false;
     BlockIo io; // batch_runner.h plan_block_io, after lowering
 
     // A surface compiled with its group's lights (light_program.h): the lights, whose frames
