@@ -32,7 +32,9 @@ bool compile_repeatedly(benchmark::State& state, const std::string& path, sljit:
         return false;
     }
     opts.verify = false;
-    opts.preprocess.include_dirs.push_back(path.substr(0, path.find_last_of('/')));
+    std::string dir = path.substr(0, path.find_last_of('/'));
+    opts.preprocess.include_dirs.push_back(dir);
+    opts.preprocess.include_dirs.push_back(dir + "/include"); // tests/shaders/real's headers
     for (auto _ : state) {
         auto c = sljit::compile_source(path, text, opts);
         if (!c->ok()) {
@@ -86,6 +88,20 @@ BENCHMARK_CAPTURE(compile_timing_passes, passes_100_lines,
                   kDir + "/bench/shaders/frontend100.sl")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(compile, to_ir_plastic, kDir + "/shadeops/shaders/plastic.sl", Stage::Optimize)
+    ->Unit(benchmark::kMicrosecond);
+// The slowest shaders of tests/shaders/real to compile, with their headers (noises.h,
+// material.h, patterns.h, ...): the whole way.
+BENCHMARK_CAPTURE(compile, to_ir_real_clay, kDir + "/tests/shaders/real/clay.sl", Stage::Optimize)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(compile, to_ir_real_rust, kDir + "/tests/shaders/real/rust.sl", Stage::Optimize)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(compile, to_ir_real_oak, kDir + "/tests/shaders/real/oak.sl", Stage::Optimize)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(compile, to_ir_real_hammered, kDir + "/tests/shaders/real/hammered.sl",
+                  Stage::Optimize)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(compile, to_ir_real_ceramictiles, kDir + "/tests/shaders/real/ceramictiles.sl",
+                  Stage::Optimize)
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -6,11 +6,9 @@
 
 namespace sljit::ir {
 
-namespace {
-
 // ORDER: one row per Opcode, in enum order (checked by the static_assert below).
 //                 name            result pure   term   regions
-constexpr OpInfo kOpInfo[] = {
+const OpInfo kOpInfo[] = {
     {"const",        true,  true,  false, 0},
     {"load",         true,  false, false, 0},
     {"store",        false, false, false, 0},
@@ -69,10 +67,6 @@ constexpr OpInfo kOpInfo[] = {
 };
 static_assert(sizeof(kOpInfo) / sizeof(kOpInfo[0]) == kOpcodeCount,
               "kOpInfo must have one row per Opcode");
-
-} // namespace
-
-const OpInfo& op_info(Opcode op) { return kOpInfo[static_cast<int>(op)]; }
 
 bool op_by_name(std::string_view name, Opcode& out) {
     for (int i = 0; i < kOpcodeCount; ++i) {

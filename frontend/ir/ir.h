@@ -143,7 +143,8 @@ struct OpInfo {
     int regions;       // number of nested regions: If 2, Loop 3, fnblock/lighting 1
 };
 
-const OpInfo& op_info(Opcode op);
+extern const OpInfo kOpInfo[]; // one row per Opcode (ir.cpp); inline: every pass asks
+inline const OpInfo& op_info(Opcode op) { return kOpInfo[static_cast<int>(op)]; }
 inline const char* op_name(Opcode op) { return op_info(op).name; }
 // Opcode by its text name; false when unknown.
 bool op_by_name(std::string_view name, Opcode& out);

@@ -5,7 +5,9 @@
 #include "frontend/ir/divergence.h"
 #include "frontend/ir/printer.h"
 
-#include <functional>
+#include <algorithm>
+#include <array>
+#include <string_view>
 
 namespace sljit::ir {
 
@@ -13,14 +15,22 @@ namespace {
 
 constexpr size_t kMaxErrors = 100;
 
-bool valid_name(const std::string& s, bool allow_dollar) {
-    if (s.empty()) return false;
-    for (char c : s) {
+// Characters of slot names (1) and of callee names, which may also hold '$' (2).
+constexpr std::array<uint8_t, 256> kNameChars = [] {
+    std::array<uint8_t, 256> t{};
+    for (int c = 0; c < 256; ++c) {
         bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                  c == '_' || c == '.' || (allow_dollar && c == '$');
-        if (!ok) return false;
+                  c == '_' || c == '.';
+        t[c] = ok ? 3 : c == '$' ? 2 : 0;
     }
-    return true;
+    return t;
+}();
+
+bool valid_name(const std::string& s, bool allow_dollar) {
+    uint8_t need = allow_dollar ? 2 : 1;
+    for (char c : s)
+        if (!(kNameChars[static_cast<unsigned char>(c)] & need)) return false;
+    return !s.empty();
 }
 
 struct Ctx {
@@ -58,20 +68,27 @@ private:
     void error(const Inst& i, const std::string& msg) { error(inst_head(fn_, i) + ": " + msg); }
 
     void check_slots() {
-        for (size_t k = 0; k < fn_.slots.size(); ++k) {
-            const Slot& s = fn_.slots[k];
-            std::string where = "slot $" + s.name + ": ";
-            if (!valid_name(s.name, false)) error(where + "bad slot name");
-            if (fn_.find_slot(s.name) != k) error(where + "declared twice");
-            if (s.type.is_void()) error(where + "slot has no type");
-            if (s.type.kind == Kind::Str && s.type.varying) error(where + "strings are always uniform");
-            if (s.type.is_array() && s.type.kind == Kind::B) error(where + "no arrays of b");
+        // Names seen so far, by open addressing in one array (the function's own lookup is a
+        // linear scan, and a shader has about a hundred slots).
+        size_t capacity = 16;
+        while (capacity < 2 * fn_.slots.size()) capacity *= 2;
+        std::vector<SlotId> seen(capacity, kNoSlot);
+        for (const Slot& s : fn_.slots) {
+            auto bad = [&](const char* what) { error("slot $" + s.name + ": " + what); };
+            if (!valid_name(s.name, false)) bad("bad slot name");
+            size_t at = std::hash<std::string_view>{}(s.name) & (capacity - 1);
+            while (seen[at] != kNoSlot && fn_.slots[seen[at]].name != s.name)
+                at = (at + 1) & (capacity - 1);
+            if (seen[at] != kNoSlot) bad("declared twice");
+            else seen[at] = static_cast<SlotId>(&s - fn_.slots.data());
+            if (s.type.is_void()) bad("slot has no type");
+            if (s.type.kind == Kind::Str && s.type.varying) bad("strings are always uniform");
+            if (s.type.is_array() && s.type.kind == Kind::B) bad("no arrays of b");
             if (s.kind == SlotKind::Mask && !(s.type == varying(Kind::B)))
-                error(where + "a mask slot has type v.b");
-            if (s.readonly && s.kind != SlotKind::Global) error(where + "only globals are readonly");
-            if (s.output && s.kind != SlotKind::Param) error(where + "only params are outputs");
-            if (!s.init.empty() && s.kind != SlotKind::Param)
-                error(where + "only params have initializers");
+                bad("a mask slot has type v.b");
+            if (s.readonly && s.kind != SlotKind::Global) bad("only globals are readonly");
+            if (s.output && s.kind != SlotKind::Param) bad("only params are outputs");
+            if (!s.init.empty() && s.kind != SlotKind::Param) bad("only params have initializers");
         }
     }
 
@@ -526,48 +543,70 @@ private:
     // run uniformly, an iteration at a time, so uniform stores in them are fine (IR.md §9).
     void check_divergent_stores() {
         if (fn_.masked) return;
-        std::vector<Type> types = value_types(fn_);
-        struct Access {
-            const Inst* inst;
-            std::vector<const Inst*> ifs; // the varying ifs around it, outermost first
-            bool store;
-        };
-        std::vector<std::vector<Access>> accesses(fn_.slots.size());
-        std::vector<const Inst*> ifs;
-        auto note = [&](const Inst& i, SlotId s, bool store) {
-            if (s < accesses.size() && !fn_.slots[s].type.varying)
-                accesses[s].push_back({&i, ifs, store});
-        };
-        std::function<void(const Region&)> walk_region = [&](const Region& r) {
-            for (const Inst& i : r.insts) {
-                if (i.op == Opcode::Load || i.op == Opcode::LoadElem) note(i, i.slot, false);
-                if (i.op == Opcode::Store || i.op == Opcode::StoreElem) note(i, i.slot, true);
-                if (is_call(i.op))
-                    for (const SlotArg& a : i.slot_args) note(i, a.slot, a.out);
-                bool varying_if = i.op == Opcode::If && !i.ops.empty() && varying_value(types, i.ops[0]);
-                if (varying_if) ifs.push_back(&i);
-                for (const Region& sub : i.regions) walk_region(sub);
-                if (varying_if) ifs.pop_back();
+        // The varying ifs form a tree (node 0: outside all); each slot keeps the innermost
+        // node enclosing every access to it, each store the node it stands in.
+        if_nodes_.assign(1, IfNode{0, 0});
+        enclosing_.assign(fn_.slots.size(), kNoNode);
+        stores_.clear();
+        for (const Slot& sl : fn_.slots) note_accesses(sl.init, 0);
+        note_accesses(fn_.body, 0);
+        std::vector<const Store*> bad;
+        for (const Store& st : stores_) {
+            // Interface slots live outside all ifs; a local only needs its own.
+            uint32_t common = fn_.slots[st.slot].kind == SlotKind::Local
+                                  ? if_nodes_[enclosing_[st.slot]].depth : 0;
+            if (if_nodes_[st.node].depth > common) bad.push_back(&st);
+        }
+        std::stable_sort(bad.begin(), bad.end(),
+                         [](const Store* x, const Store* y) { return x->slot < y->slot; });
+        for (const Store* st : bad)
+            error(*st->inst, "stores uniform slot $" + fn_.slots[st->slot].name +
+                                 " under varying control flow");
+    }
+
+    void note_accesses(const Region& r, uint32_t node) {
+        for (const Inst& i : r.insts) {
+            if (i.op == Opcode::Load || i.op == Opcode::LoadElem) note(i, i.slot, false, node);
+            if (i.op == Opcode::Store || i.op == Opcode::StoreElem) note(i, i.slot, true, node);
+            if (is_call(i.op))
+                for (const SlotArg& a : i.slot_args) note(i, a.slot, a.out, node);
+            if (i.regions.empty()) continue;
+            uint32_t inner = node;
+            if (i.op == Opcode::If && !i.ops.empty() && varying_value(types_, i.ops[0])) {
+                inner = static_cast<uint32_t>(if_nodes_.size());
+                if_nodes_.push_back(IfNode{node, if_nodes_[node].depth + 1});
             }
-        };
-        for (const Slot& sl : fn_.slots) walk_region(sl.init);
-        walk_region(fn_.body);
-        for (SlotId s = 0; s < accesses.size(); ++s) {
-            const std::vector<Access>& list = accesses[s];
-            if (list.empty()) continue;
-            // The varying ifs that enclose every access; interface slots live outside all.
-            size_t common = fn_.slots[s].kind == SlotKind::Local ? list[0].ifs.size() : 0;
-            for (const Access& a : list) {
-                size_t k = 0;
-                while (k < common && k < a.ifs.size() && a.ifs[k] == list[0].ifs[k]) ++k;
-                common = k;
-            }
-            for (const Access& a : list)
-                if (a.store && a.ifs.size() > common)
-                    error(*a.inst, "stores uniform slot $" + fn_.slots[s].name +
-                                       " under varying control flow");
+            for (const Region& sub : i.regions) note_accesses(sub, inner);
         }
     }
+
+    void note(const Inst& i, SlotId s, bool store, uint32_t node) {
+        if (s >= fn_.slots.size() || fn_.slots[s].type.varying) return;
+        enclosing_[s] = enclosing_[s] == kNoNode ? node : common_if(enclosing_[s], node);
+        if (store) stores_.push_back(Store{&i, s, node});
+    }
+
+    // The innermost varying if enclosing both nodes.
+    uint32_t common_if(uint32_t a, uint32_t b) const {
+        while (if_nodes_[a].depth > if_nodes_[b].depth) a = if_nodes_[a].parent;
+        while (if_nodes_[b].depth > if_nodes_[a].depth) b = if_nodes_[b].parent;
+        while (a != b) {
+            a = if_nodes_[a].parent;
+            b = if_nodes_[b].parent;
+        }
+        return a;
+    }
+
+    struct IfNode {
+        uint32_t parent;
+        uint32_t depth; // varying ifs around it and itself
+    };
+    struct Store {
+        const Inst* inst;
+        SlotId slot;
+        uint32_t node;
+    };
+    static constexpr uint32_t kNoNode = ~0u;
 
     const Function& fn_;
     std::vector<std::string> errors_;
@@ -576,6 +615,9 @@ private:
     std::vector<ValueId> defs_; // values each open region defined, innermost last
     std::vector<Ctx> ctx_;
     bool in_init_ = false;
+    std::vector<IfNode> if_nodes_; // check_divergent_stores's
+    std::vector<uint32_t> enclosing_;
+    std::vector<Store> stores_;
 };
 
 } // namespace
