@@ -294,6 +294,15 @@ void Checker::check_statement(Stmt& s, Scope& scope) {
                 Symbol* outer = scope.parent() ? scope.parent()->find_variable(d.name) : nullptr;
                 bool same_type = outer && is_assignable(d.type, outer->type) &&
                                  is_assignable(outer->type, d.type);
+                if (!outer && is_other_kinds_global(d.name)) {
+                    // Slim's generated functions declare the globals of every kind they
+                    // serve (`extern point P, Ps;` in a surface), which PRMan compiled:
+                    // only a use is an error (check_ident).
+                    warning(d.loc, "extern \"" + d.name + "\" is not a global variable of " +
+                                       shader_kind_name(shader_kind_) +
+                                       " shaders, only a use is an error");
+                    continue;
+                }
                 if (!outer)
                     error(d.loc, "extern \"" + d.name + "\" names no variable of an enclosing scope");
                 else if (!same_type)
