@@ -2,6 +2,8 @@
 // of divergence.h to a fixed point (they only ever add marks, so this terminates).
 #include "frontend/ir/divergence.h"
 
+#include <span>
+
 namespace sljit::ir {
 
 bool varying_value(const std::vector<Type>& types, ValueId v) {
@@ -17,14 +19,25 @@ struct Open {
 
 struct Escape {
     const Inst* inst;
-    const Inst* target;              // nullptr: the shader (return)
-    std::vector<const Inst*> passed; // constructs between, innermost first
+    const Inst* target; // nullptr: the shader (return)
+    // The constructs between, innermost first: passed[first, first + count) of the
+    // escapes' shared list (one array for all, not one allocation per escape).
+    uint32_t first, count;
+};
+
+struct Escapes {
+    std::vector<Escape> list;
+    std::vector<const Inst*> passed;
+
+    std::span<const Inst* const> between(const Escape& e) const {
+        return {passed.data() + e.first, e.count};
+    }
 };
 
 // Collects every well-formed escape with its path, and marks the loops whose condition
 // varies (in the same walk: most instructions are neither).
 void collect(const Region& r, const std::vector<Type>& types, std::vector<Open>& stack,
-             std::vector<Escape>& out, Divergence& d, bool in_body) {
+             Escapes& out, Divergence& d, bool in_body) {
     for (const Inst& i : r.insts) {
         if (i.op == Opcode::Loop && !i.regions.empty() && !i.regions[0].empty()) {
             const Inst& c = i.regions[0].insts.back();
@@ -33,7 +46,7 @@ void collect(const Region& r, const std::vector<Type>& types, std::vector<Open>&
         }
         if (i.op == Opcode::Break || i.op == Opcode::Continue || i.op == Opcode::FnRet ||
             i.op == Opcode::Return) {
-            Escape e{&i, nullptr, {}};
+            Escape e{&i, nullptr, static_cast<uint32_t>(out.passed.size()), 0};
             bool ok = false;
             int loops = 0;
             for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
@@ -58,10 +71,12 @@ void collect(const Region& r, const std::vector<Type>& types, std::vector<Open>&
                 } else if (c->op == Opcode::Loop && it->region != 1) {
                     break;
                 }
-                e.passed.push_back(c);
+                out.passed.push_back(c);
+                ++e.count;
             }
-            if (i.op == Opcode::Return && in_body && e.passed.size() == stack.size()) ok = true;
-            if (ok) out.push_back(std::move(e));
+            if (i.op == Opcode::Return && in_body && e.count == stack.size()) ok = true;
+            if (ok) out.list.push_back(e);
+            else out.passed.resize(e.first);
             continue;
         }
         for (size_t k = 0; k < i.regions.size(); ++k) {
@@ -76,7 +91,7 @@ void collect(const Region& r, const std::vector<Type>& types, std::vector<Open>&
 
 Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types) {
     Divergence d;
-    std::vector<Escape> escapes;
+    Escapes escapes;
     std::vector<Open> stack;
     for (const Slot& s : fn.slots) collect(s.init, types, stack, escapes, d, false);
     collect(fn.body, types, stack, escapes, d, true);
@@ -86,9 +101,9 @@ Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types
     };
     for (bool changed = true; changed;) {
         changed = false;
-        for (const Escape& e : escapes) {
+        for (const Escape& e : escapes.list) {
             bool divergent = false;
-            for (const Inst* c : e.passed) {
+            for (const Inst* c : escapes.between(e)) {
                 if ((c->op == Opcode::If && !c->ops.empty() && varying_value(types, c->ops[0])) ||
                     ((c->op == Opcode::Loop || c->op == Opcode::FnBlock) && d.is_masked(*c)) ||
                     is_lighting(c->op))
@@ -104,7 +119,7 @@ Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types
             }
             if (target_masked(e)) {
                 if (d.masked.insert(e.inst).second) changed = true;
-                for (const Inst* c : e.passed) {
+                for (const Inst* c : escapes.between(e)) {
                     if ((c->op == Opcode::Loop || c->op == Opcode::FnBlock) &&
                         d.masked.insert(c).second)
                         changed = true;
@@ -112,9 +127,9 @@ Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types
             }
         }
     }
-    for (const Escape& e : escapes)
+    for (const Escape& e : escapes.list)
         if (d.is_masked(*e.inst))
-            for (const Inst* c : e.passed) d.exits.insert(c);
+            for (const Inst* c : escapes.between(e)) d.exits.insert(c);
     return d;
 }
 

@@ -4,7 +4,7 @@
 #include "frontend/passes/passes.h"
 #include "frontend/passes/util.h"
 
-#include <unordered_set>
+#include <vector>
 
 namespace sljit::passes {
 
@@ -50,7 +50,8 @@ private:
     }
 
     std::vector<Inst> hoist_from(Inst& loop) {
-        inside_.clear();
+        ++loop_mark_;
+        if (inside_.size() < fn_.next_value) inside_.resize(fn_.next_value, 0);
         walk_defs(loop);
         written_.assign(fn_.slots.size(), false);
         mark_written(fn_, loop, written_);
@@ -62,7 +63,7 @@ private:
     void walk_defs(const Inst& loop) {
         for (const Region& sub : loop.regions)
             walk(sub, [&](const Inst& i) {
-                if (i.has_result()) inside_.insert(i.result);
+                if (i.has_result() && i.result < inside_.size()) inside_[i.result] = loop_mark_;
             });
     }
 
@@ -75,7 +76,7 @@ private:
             return false;
         }
         for (ValueId v : i.ops)
-            if (inside_.count(v)) return false;
+            if (v < inside_.size() && inside_[v] == loop_mark_) return false;
         return true;
     }
 
@@ -91,7 +92,7 @@ private:
                 continue;
             }
             if (!in_lighting && candidate(i)) {
-                inside_.erase(i.result);
+                if (i.result < inside_.size()) inside_[i.result] = 0;
                 out.push_back(std::move(i));
                 r.insts.erase(r.insts.begin() + idx);
                 continue;
@@ -103,7 +104,10 @@ private:
     Function& fn_;
     std::vector<bool> masked_;
     size_t next_loop_ = 0;
-    std::unordered_set<ValueId> inside_;
+    // By value id: defined inside the loop being hoisted from when equal to loop_mark_
+    // (a new mark per loop instead of clearing the table).
+    std::vector<uint32_t> inside_;
+    uint32_t loop_mark_ = 0;
     std::vector<bool> written_;
     bool changed_ = false;
 };
