@@ -168,14 +168,12 @@ void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std
     }
 
     // A fresh executor's state: every non-parameter slot zero, nothing lit, the region live.
+    // light_dir is read on lit lanes only (lower_illuminance), so it keeps what it had.
     const int32_t base = lp.base;
     Vec zero = ops_.broadcast(0.0f);
     for (int32_t at = int32_t(ll.params_end); at < ll.entry_mask; at += lane) ops_.store(base + at, zero);
     ops_.store_mask(base + ll.lit, ops_.mask_const(false));
-    for (int c = 0; c < 3; ++c) {
-        ops_.store(base + ll.light_dir + c * lane, zero);
-        ops_.store(base + ll.surface_point + c * lane, position[size_t(c)]);
-    }
+    for (int c = 0; c < 3; ++c) ops_.store(base + ll.surface_point + c * lane, position[size_t(c)]);
     if (lp.uses_solar) {
         const std::vector<Vec> r = reflection.empty() ? caller_reflection(ops_, program_, lane) : reflection;
         for (int c = 0; c < 3; ++c) ops_.store(base + ll.reflection + c * lane, r[size_t(c)]);
