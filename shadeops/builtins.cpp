@@ -320,7 +320,7 @@ constexpr BuiltinSpec kBuiltins[] = {
     // output pairs unchanged (jit/interp/builtins_renderer.cpp).
     {"float bake3d(string, string, point, normal, params)", kPure},
     {"float texture3d(string, point, normal, params)", kPure},
-    {"void bake(string, float, float, any)", kPure},
+    {"void bake(string, float, float, ...any)", kPure},
     // PRMan's image-based indirectdiffuse(envmap, N): no prefiltered map, so black.
     {"color indirectdiffuse(string, normal, params)", kPure},
     // PRMan 11's photon-map lookup and PRMan 13's point-based subsurface scattering read

@@ -386,11 +386,13 @@ TEST(Builtins, LightingShadeopsAreInlinedPreludeFunctions) {
     for (const auto& [p, flags] : parsed_table())
         if (flags & sljit::kPrelude) prelude.insert(p.name);
     // comp and setcomp: only their point, vector and normal overloads (PRMan's additions);
-    // then BMRT's ray queries and caustics, and 3Delight's isindirectray.
+    // then BMRT's ray queries and caustics, 3Delight's isindirectray and PRMan 13's
+    // shadingnormal.
     EXPECT_EQ(prelude, (std::set<std::string>{"ambient", "diffuse", "specular", "specularbrdf",
                                               "phong", "comp", "setcomp", "raylevel",
                                               "isshadowray", "visibility", "fulltrace",
-                                              "rayhittest", "caustic", "isindirectray"}));
+                                              "rayhittest", "caustic", "isindirectray",
+                                              "shadingnormal"}));
     for (const char* s :
          {"color ambient()", "color diffuse(normal)", "color specular(normal, vector, float)",
           "color phong(normal, vector, float)"})

@@ -98,7 +98,7 @@ template <typename T> void add_renderer_builtins(BuiltinTable<T>& t) {
     // none is read, so texture3d finds nothing: 0, its output variables unchanged.
     t["bake3d.f.sspn_p"] = not_found<T>();
     t["texture3d.f.spn_p"] = not_found<T>();
-    t["bake.x.sffa"] = [](CallCtx<T>&) {};
+    t["bake.x.sff_a"] = [](CallCtx<T>&) {};
 }
 
 template void add_renderer_builtins<float>(BuiltinTable<float>&);
