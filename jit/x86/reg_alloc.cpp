@@ -1,4 +1,4 @@
-// RegAlloc: scan a function's nodes, find each value's next reads backwards, then assign
+// RegAlloc: scan a function's nodes (noting where each value is read next on the way), then assign
 // registers forwards with Belady eviction and stack homes (reg_alloc.h says why this is enough).
 #include "jit/x86/reg_alloc.h"
 
@@ -47,7 +47,6 @@ void RegAlloc::swap_tables(Tables& t) {
     insts_.swap(t.insts);
     uses_.swap(t.uses);
     refs_.swap(t.refs);
-    scratch_.swap(t.scratch);
 }
 
 // The instructions in order, with the virtual registers each names and how; and each value's
@@ -129,6 +128,13 @@ void RegAlloc::scan(BaseNode* first, BaseNode* last) {
             }
             if (in->hasExtraReg() && Operand::isVirtId(in->extraReg().id()))
                 name(in->extraReg().id(), &in->extraReg()._id, access.mask);
+            // The value's previous use learns that it is read next here (a write here ends the
+            // value before it: its next read stays kNever).
+            for (uint32_t u = first_use; u < end_use; ++u) {
+                VregState& v = vregs[uses[u].vreg];
+                if (v.latest_use != kNever && (uses[u].access & kRead)) uses[v.latest_use].next_read = pos;
+                v.latest_use = u;
+            }
             uses_.added(end_use - first_use);
             refs_.added(count);
             insts_.reserve_more(1);
@@ -136,19 +142,6 @@ void RegAlloc::scan(BaseNode* first, BaseNode* last) {
             if (kind == Kind::Jump) ++region;
         }
         if (node == last) break;
-    }
-}
-
-// Backwards: each use learns where its value is read next; a write ends the value before it.
-void RegAlloc::compute_next_reads() {
-    scratch_.assign(vregs_.size(), kNever);
-    for (uint32_t pos = insts_.size(); pos-- > 0;) {
-        const Inst& inst = insts_[pos];
-        for (uint32_t u = inst.first_use; u < inst.first_use + inst.use_count; ++u) {
-            Use& use = uses_[u];
-            use.next_read = scratch_[use.vreg];
-            scratch_[use.vreg] = (use.access & kRead) ? pos : kNever;
-        }
     }
 }
 
@@ -171,7 +164,6 @@ uint32_t RegAlloc::allocate(asmjit::x86::Builder& b, BaseNode* first, uint32_t s
     free_homes_[0].clear();
     free_homes_[1].clear();
     scan(first->next(), b.lastNode());
-    compute_next_reads();
     pin_globals();
     run(b);
     const uint32_t bytes = stack_top_ > scratch_bytes ? stack_top_ : scratch_bytes;

@@ -89,15 +89,15 @@ private:
         int32_t home; // stack offset, -1 before the first store
         uint32_t region;
         uint32_t next_read; // as of the last use processed
+        uint32_t latest_use; // while scanning: index into uses_ of its last use so far, kNever before one
     };
 
     uint32_t new_vreg(RegClass cls) {
         vregs_.reserve_more(1);
-        vregs_.push(VregState{cls, false, -1, -1, 0, 0, false, false, false, -1, 0, 0});
+        vregs_.push(VregState{cls, false, -1, -1, 0, 0, false, false, false, -1, 0, 0, kNever});
         return asmjit::Operand::indexToVirtId(vregs_.size() - 1);
     }
     void scan(asmjit::BaseNode* first, asmjit::BaseNode* last);
-    void compute_next_reads();
     void pin_globals();
     void start_pins(asmjit::x86::Builder& b, uint32_t pos, asmjit::BaseNode* at);
     void end_pins(uint32_t pos);
@@ -131,7 +131,6 @@ private:
         Records<Inst> insts;
         Records<Use> uses;
         Records<Ref> refs;
-        std::vector<uint32_t> scratch;
     };
     static thread_local Tables idle_tables_;
     void swap_tables(Tables& t);
@@ -141,7 +140,6 @@ private:
     Records<Inst> insts_;
     Records<Use> uses_;
     Records<Ref> refs_;
-    std::vector<uint32_t> scratch_; // per vreg, the next read while scanning backwards
     int32_t occupant_[3][32] = {};   // per class and physical register: vreg + 1, 0 if free
     uint32_t occupied_[3] = {};      // per class: the registers holding a value
     uint32_t locked_[3] = {};        // registers the current instruction names
