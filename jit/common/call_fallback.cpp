@@ -107,10 +107,12 @@ bool any_lane(const uint8_t* frame, const CallSite& site, const RunState& st) {
 // The site's memo when a block may reuse its results (memoizable), else null.
 CallMemo* memo_of(RunState& st, uint32_t site_index) {
     const ShaderProgram& p = *st.program;
-    if (!memoizable(p, p.sites[site_index])) return nullptr;
+    const CallSite& site = p.sites[site_index];
+    if (!memoizable(p, site) && !(st.call_options.textures == nullptr && memoizable_without_service(p, site)))
+        return nullptr;
     if (st.call_memos.size() < p.sites.size()) st.call_memos.resize(p.sites.size());
     CallMemo& m = st.call_memos[site_index];
-    plan_memo(p, p.sites[site_index], m);
+    plan_memo(p, site, m);
     return &m;
 }
 

@@ -22,7 +22,7 @@ struct CallMemo {
         uint32_t bytes = 0;
     };
     bool planned = false;
-    std::vector<Word> words;      // lane 0 of each component of each argument (what a uniform Value reads)
+    std::vector<Word> words;      // lane 0 of each component of each uniform argument (what a uniform Value reads)
     std::vector<Region> written;  // every lane of the out slots, then of the result
     // The last finished call: its words' bytes before it ran, its regions' bytes after.
     bool valid = false;
@@ -32,6 +32,10 @@ struct CallMemo {
 // Whether a block may reuse the site's last results: a pure call whose arguments and result
 // are all uniform gives every block the same for the same arguments.
 bool memoizable(const ShaderProgram& p, const CallSite& site);
+// Whether a texture lookup in a run without a texture service may reuse the last block's
+// result: it fills every lane with the fill value, so only its uniform arguments (the name,
+// the parameters) matter; a varying string (a filter name read on lane 0) refuses.
+bool memoizable_without_service(const ShaderProgram& p, const CallSite& site);
 
 // The site's words and regions into `memo` (once).
 void plan_memo(const ShaderProgram& p, const CallSite& site, CallMemo& memo);

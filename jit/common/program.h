@@ -45,6 +45,9 @@ struct CallSite {
     // A call without side effects whose result does not vary by lane (IR Call, no
     // kCallVarying): with uniform arguments, a block may reuse the last block's results.
     bool pure = false;
+    // texture, environment or shadow: without a texture service its result is the fill
+    // value on every lane whatever the coordinates (call_memo.h).
+    bool texture_lookup = false;
 };
 
 // A helper call made by a light's code inlined in the surface's: run `fn` with the light's

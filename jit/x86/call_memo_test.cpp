@@ -1,7 +1,7 @@
 // A pure call with uniform arguments reuses its last results when a block passes the same
 // arguments (call_fallback.cpp): the same results as the interpreter when the arguments
 // change from one execution of the site to the next, under varying control and with out
-// arguments and string results.
+// arguments and string results; texture lookups without a texture service (fill values).
 #include "jit/x86/test_support.h"
 #include "tools/grid.h"
 
@@ -35,6 +35,19 @@ const char* const kShaders[] = {
         uniform float format[2] = {0, 0};
         uniform float has = option("Format", format);
         Ci = color(known + has, format[0], (renderer == "") ? 1 : 2);
+    })",
+    // Lookups without a texture service give the fill value whatever the coordinates: the
+    // name and the fill change from one execution of a site to the next, under varying control.
+    R"(surface memo_lookups(string name = "missing.tex") {
+        uniform float k;
+        color sum = 0;
+        for (k = 0; k < 3; k += 1) {
+            string map = (k == 1) ? "other.env" : name;
+            if (s > 0.3)
+                sum += color environment(map, vector(s, t, k), "fill", k * 0.25, "blur", t);
+            sum += float texture(map, s * k, t, "fill", k + 0.5) + shadow(name, P, "fill", k);
+        }
+        Ci = sum;
     })",
 };
 
