@@ -108,7 +108,7 @@ bool any_lane(const uint8_t* frame, const CallSite& site, const RunState& st) {
 CallMemo* memo_of(RunState& st, uint32_t site_index) {
     const ShaderProgram& p = *st.program;
     const CallSite& site = p.sites[site_index];
-    if (!memoizable(p, site) && !(st.call_options.textures == nullptr && memoizable_without_service(p, site)))
+    if (!memoizable(p, site) && !memoizable_ignoring_varying(p, site, st.call_options.textures != nullptr))
         return nullptr;
     if (st.call_memos.size() < p.sites.size()) st.call_memos.resize(p.sites.size());
     CallMemo& m = st.call_memos[site_index];

@@ -67,8 +67,10 @@ bool memoizable(const ShaderProgram& p, const CallSite& site) {
     return true;
 }
 
-bool memoizable_without_service(const ShaderProgram& p, const CallSite& site) {
-    if (!site.texture_lookup || site.random_site >= 0 || site.reads_shader || site.uniform_print) return false;
+bool memoizable_ignoring_varying(const ShaderProgram& p, const CallSite& site, bool has_textures) {
+    if (!((site.texture_lookup && !has_textures) || site.traced_ray) || site.random_site >= 0 || site.reads_shader ||
+        site.uniform_print)
+        return false;
     for (const CallArgument& a : site.args) {
         const ir::Type t = a.is_slot ? p.fn.slots[a.slot].type : a.type;
         if (a.out || (t.varying && t.kind == ir::Kind::Str)) return false;
@@ -82,7 +84,7 @@ void plan_memo(const ShaderProgram& p, const CallSite& site, CallMemo& memo) {
     const int32_t row = p.layout.lane_bytes();
     for (const CallArgument& a : site.args) {
         const Extent x = argument_extent(p, a);
-        // A lookup without a service ignores its varying arguments (memoizable_without_service).
+        // A lookup without a service ignores its varying arguments (memoizable_ignoring_varying).
         if ((a.is_slot ? p.fn.slots[a.slot].type : a.type).varying) continue;
         for (uint32_t e = 0; e < x.elems; ++e) {
             const int32_t elem = x.offset + int32_t(e * x.elem_bytes);

@@ -32,10 +32,11 @@ struct CallMemo {
 // Whether a block may reuse the site's last results: a pure call whose arguments and result
 // are all uniform gives every block the same for the same arguments.
 bool memoizable(const ShaderProgram& p, const CallSite& site);
-// Whether a texture lookup in a run without a texture service may reuse the last block's
-// result: it fills every lane with the fill value, so only its uniform arguments (the name,
-// the parameters) matter; a varying string (a filter name read on lane 0) refuses.
-bool memoizable_without_service(const ShaderProgram& p, const CallSite& site);
+// Whether a call whose result ignores its varying arguments may reuse the last block's
+// result: a texture lookup in a run without a texture service (`has_textures` false) fills
+// every lane with the fill value, trace() gives black, so only the uniform arguments (the
+// name, the parameters) matter; a varying string (a filter name read on lane 0) refuses.
+bool memoizable_ignoring_varying(const ShaderProgram& p, const CallSite& site, bool has_textures);
 
 // The site's words and regions into `memo` (once).
 void plan_memo(const ShaderProgram& p, const CallSite& site, CallMemo& memo);

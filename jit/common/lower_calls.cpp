@@ -233,6 +233,7 @@ void Lowering::lower_call(const ir::Inst& inst) {
     site.pure = same_results_for_same_arguments(inst.name) && !(inst.imm & ir::kCallVarying);
     site.texture_lookup = inst.name.rfind("texture.", 0) == 0 || inst.name.rfind("environment.", 0) == 0 ||
                           inst.name.rfind("shadow.", 0) == 0;
+    site.traced_ray = inst.name.rfind("trace.", 0) == 0;
     if (inst.name.rfind("printf.", 0) == 0) {
         site.uniform_print = true;
         for (ir::ValueId v : inst.ops) site.uniform_print = site.uniform_print && !regs(v).type.varying;

@@ -36,8 +36,9 @@ const char* const kShaders[] = {
         uniform float has = option("Format", format);
         Ci = color(known + has, format[0], (renderer == "") ? 1 : 2);
     })",
-    // Lookups without a texture service give the fill value whatever the coordinates: the
-    // name and the fill change from one execution of a site to the next, under varying control.
+    // Lookups without a texture service give the fill value whatever the coordinates, trace()
+    // black whatever the ray: the name and the fill change from one execution of a site to
+    // the next, under varying control.
     R"(surface memo_lookups(string name = "missing.tex") {
         uniform float k;
         color sum = 0;
@@ -46,6 +47,7 @@ const char* const kShaders[] = {
             if (s > 0.3)
                 sum += color environment(map, vector(s, t, k), "fill", k * 0.25, "blur", t);
             sum += float texture(map, s * k, t, "fill", k + 0.5) + shadow(name, P, "fill", k);
+            sum += trace(P, vector(s, t, k)) + 1;
         }
         Ci = sum;
     })",
