@@ -255,15 +255,20 @@ int cmd_bench(int argc, char** argv) {
     }
     const std::string& file = a.common.files[0];
 
-    // Compile time of the frontend: the whole source → IR path, repeated.
+    // Compile time of the frontend: the whole source → IR path, repeated. Like the link below,
+    // the timing leaves out the IR verifier (off in NDEBUG builds of a renderer); the IR used
+    // afterwards comes from one more compile with it.
     std::vector<double> front_us;
     std::unique_ptr<Compilation> c;
+    CompileOptions timed = a.common.compile;
+    timed.verify = false;
     for (int r = 0; r < a.compile_repeats; ++r) {
         double t0 = now_seconds();
-        c = compile_file(file, a.common.compile);
+        c = compile_file(file, timed);
         front_us.push_back((now_seconds() - t0) * 1e6);
         if (!c->ok()) break;
     }
+    if (c->ok()) c = compile_file(file, a.common.compile);
     print_diagnostics(*c, a.common.quiet);
     if (!c->ok()) return 1;
     const ir::Function* fn = nullptr;
