@@ -90,18 +90,15 @@ BENCHMARK_CAPTURE(compile_timing_passes, passes_100_lines,
 BENCHMARK_CAPTURE(compile, to_ir_plastic, kDir + "/shadeops/shaders/plastic.sl", Stage::Optimize)
     ->Unit(benchmark::kMicrosecond);
 // The slowest shaders of tests/shaders/real to compile, with their headers (noises.h,
-// material.h, patterns.h, ...): the whole way.
-BENCHMARK_CAPTURE(compile, to_ir_real_clay, kDir + "/tests/shaders/real/clay.sl", Stage::Optimize)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(compile, to_ir_real_rust, kDir + "/tests/shaders/real/rust.sl", Stage::Optimize)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(compile, to_ir_real_oak, kDir + "/tests/shaders/real/oak.sl", Stage::Optimize)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(compile, to_ir_real_hammered, kDir + "/tests/shaders/real/hammered.sl",
-                  Stage::Optimize)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(compile, to_ir_real_ceramictiles, kDir + "/tests/shaders/real/ceramictiles.sl",
-                  Stage::Optimize)
-    ->Unit(benchmark::kMicrosecond);
+// material.h, patterns.h, ...): the whole way, as compile/to_ir_real_NAME.
+const bool kRealShadersRegistered = [] {
+    for (const char* name : {"clay", "rust", "oak", "hammered", "ceramictiles"}) {
+        const std::string path = kDir + "/tests/shaders/real/" + name + ".sl";
+        benchmark::RegisterBenchmark(("compile/to_ir_real_" + std::string(name)).c_str(), compile,
+                                     path, Stage::Optimize)
+            ->Unit(benchmark::kMicrosecond);
+    }
+    return true;
+}();
 
 BENCHMARK_MAIN();
