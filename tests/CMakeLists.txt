@@ -35,6 +35,13 @@ set_tests_properties(cli/ir_unknown_pass PROPERTIES PASS_REGULAR_EXPRESSION "unk
 add_test(NAME cli/run_constant COMMAND sljit run ${SHADERS}/constant.sl --grid 2x2 --vars Ci,Oi)
 set_tests_properties(cli/run_constant PROPERTIES PASS_REGULAR_EXPRESSION
     "x,y,Ci\\[0\\],Ci\\[1\\],Ci\\[2\\],Oi\\[0\\],Oi\\[1\\],Oi\\[2\\]\n0,0,1,1,1,1,1,1\n")
+# A global output whose only write the link step folds away is written as its starting value.
+add_test(NAME cli/run_folded_output COMMAND sljit run ${PROJECT_SOURCE_DIR}/tests/shaders/lights/switchedlight.sl
+         --grid 2x1 --target auto --vars Cl)
+set_tests_properties(cli/run_folded_output PROPERTIES PASS_REGULAR_EXPRESSION "\n1,0,0,0,0\n")
+add_test(NAME cli/run_folded_output_on COMMAND sljit run ${PROJECT_SOURCE_DIR}/tests/shaders/lights/switchedlight.sl
+         --grid 2x1 --target auto --vars Cl --set on=1 --set intensity=0.5)
+set_tests_properties(cli/run_folded_output_on PROPERTIES PASS_REGULAR_EXPRESSION "\n1,0,0.5,0.5,0.5\n")
 add_test(NAME cli/run_unknown_parameter COMMAND sljit run ${SHADERS}/matte.sl --set Kx=1)
 set_tests_properties(cli/run_unknown_parameter PROPERTIES PASS_REGULAR_EXPRESSION
     "shader \"matte\" has no parameter \"Kx\" \\(it has: Ka, Kd\\)")

@@ -123,9 +123,40 @@ const char* kUsage =
     "                 [--csv out.csv] [-o out.exr] [--seed N] [--light L.sl[:name=value,...]]...\n"
     "                 [--displacement D.sl[:...]] [--atmosphere A.sl[:...]]\n";
 
+// Whether fn writes the slot anywhere (a store, or an output argument of a call).
+bool writes_slot(const ir::Function& fn, ir::SlotId id) {
+    bool written = false;
+    ir::walk(fn, [&](const ir::Inst& i) {
+        if ((i.op == ir::Opcode::Store || i.op == ir::Opcode::StoreElem) && i.slot == id) written = true;
+        for (const ir::SlotArg& arg : i.slot_args) written = written || (arg.out && arg.slot == id);
+    });
+    return written;
+}
+
+// A global of --vars that the shader writes only in branches its instance values never take
+// is gone after the link step; unspecialized, it keeps its starting value, zero, on every
+// backend. So it is written as zero rather than reported missing.
+template <typename T>
+void add_folded_outputs(const ir::Function& unlinked, const std::vector<std::string>& vars,
+                        BasicBatch<T>& batch) {
+    for (const std::string& name : vars) {
+        if (batch.find(name)) continue;
+        const ir::SlotId id = unlinked.find_slot(name);
+        if (id == ir::kNoSlot) continue;
+        const ir::Slot& slot = unlinked.slots[id];
+        if (slot.kind != ir::SlotKind::Global || slot.type.is_array() || slot.type.kind == ir::Kind::Str ||
+            !writes_slot(unlinked, id))
+            continue;
+        auto& var = batch.add(name, ir::component_count(slot.type.kind));
+        for (int c = 0; c < var.components; ++c)
+            for (size_t i = 0; i < batch.count(); ++i) var.at(c, i) = T(0);
+    }
+}
+
 // Runs the compiled shader (or group) on the grid, in slices on --threads threads.
 template <typename T>
-int shade(const CompiledShader& shader, const RunArgs& a, const interp::RunOptions& opts) {
+int shade(const CompiledShader& shader, const ir::Function& unlinked, const RunArgs& a,
+          const interp::RunOptions& opts) {
     BasicBatch<T> batch = make_grid<T>(a.grid);
     std::vector<std::string> errors;
     if (a.threads > 1) {
@@ -141,6 +172,7 @@ int shade(const CompiledShader& shader, const RunArgs& a, const interp::RunOptio
         for (const std::string& w : *opts.warnings)
             std::fprintf(stderr, "sljit run: warning: %s\n", w.c_str());
     if (!errors.empty()) return 1;
+    add_folded_outputs(unlinked, a.vars, batch);
     std::string table, error;
     if (!a.image_path.empty()) {
         if (!write_image(batch, a.grid, a.vars, a.image_path, error)) {
@@ -224,7 +256,7 @@ int cmd_run(int argc, char** argv) {
                                                    : compile_for_backend(a.backend, linked, errors);
     for (const std::string& e : errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
     if (!shader) return 1;
-    return shader->is_double() ? shade<double>(*shader, a, opts) : shade<float>(*shader, a, opts);
+    return shader->is_double() ? shade<double>(*shader, *fn, a, opts) : shade<float>(*shader, *fn, a, opts);
 }
 
 } // namespace sljit::cli
