@@ -231,8 +231,7 @@ void Lowering::lower_call(const ir::Inst& inst) {
     if (auto r = random_sites_.find(&inst); r != random_sites_.end()) site.random_site = r->second;
     // Out arguments (a CallSe) are results too: option() and the other queries are pure.
     site.pure = same_results_for_same_arguments(inst.name) && !(inst.imm & ir::kCallVarying);
-    site.texture_lookup = inst.name.rfind("texture.", 0) == 0 || inst.name.rfind("environment.", 0) == 0 ||
-                          inst.name.rfind("shadow.", 0) == 0;
+    site.texture_lookup = flags & kTexture; // texture, environment, shadow
     site.traced_ray = inst.name.rfind("trace.", 0) == 0;
     if (inst.name.rfind("printf.", 0) == 0) {
         site.uniform_print = true;
