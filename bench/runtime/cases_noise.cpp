@@ -67,6 +67,10 @@ std::vector<ReportCase> noise_cases() {
             [](const float* a, float* r) { r[0] = ref::noise(f3(a), a[3]); },
             [](const float* a, double* r) { r[0] = ref::noise(d3(a), double(a[3])); }),
         make_case(
+            "noise 3-D pair", "noise2.f.pp", box, 6, 2, &coords<6>,
+            [](const float* a, float* r) { r[0] = ref::noise(f3(a)), r[1] = ref::noise(f3(a + 3)); },
+            [](const float* a, double* r) { r[0] = ref::noise(d3(a)), r[1] = ref::noise(d3(a + 3)); }),
+        make_case(
             "color noise 3-D", "noise.c.p", box, 3, 3, &coords<3>,
             [](const float* a, float* r) {
                 F3 v = ref::noise_vec3(f3(a));
