@@ -30,7 +30,7 @@ public:
     explicit Masker(Function& fn) : fn_(fn), orig_(detach_body(fn)) {
         types_ = value_types(orig_);
         d_ = analyze_divergence(orig_, types_);
-        find_continue_targets();
+        find_escape_effects();
     }
 
     void run() {
@@ -176,7 +176,11 @@ private:
     ValueId reload(Region& out, ValueId cur) {
         SlotId s = innermost_slot();
         if (s == kNoSlot) return cur; // cannot happen in verified IR
-        return mask_op(out, Opcode::MaskAnd, materialize(cur), load(out, s));
+        return maybe_empty(mask_op(out, Opcode::MaskAnd, materialize(cur), load(out, s)));
+    }
+    ValueId maybe_empty(ValueId m) {
+        may_be_empty_.insert(m);
+        return m;
     }
 
     // ----- lowering
@@ -211,6 +215,10 @@ private:
                 }
                 break;
             default:
+                if (needs_live_test(i, cur)) {
+                    lower_live_store(i, out, cur);
+                    break;
+                }
                 out.insts.push_back(std::move(i));
                 mask_if_writing(out.insts.back(), cur);
                 break;
@@ -230,6 +238,23 @@ private:
         for (const SlotArg& a : n.slot_args) out_args = out_args || a.out;
         if (writes_varying || n.op == Opcode::CallSe || (n.op == Opcode::Call && out_args))
             n.mask = cur;
+    }
+
+    // A store to a uniform slot runs once when any lane is live (IR.md section 9): where
+    // every lane may have escaped already, that takes a test (`if (u >= 0) return;` or a
+    // break every lane takes must not run the uniform stores after it).
+    bool needs_live_test(const Inst& n, ValueId cur) const {
+        if (n.op != Opcode::Store && n.op != Opcode::StoreElem) return false;
+        return n.slot < orig_.slots.size() && !orig_.slots[n.slot].type.varying &&
+               may_be_empty_.count(cur);
+    }
+    void lower_live_store(Inst& store, Region& out, ValueId cur) {
+        Inst n;
+        n.op = Opcode::If;
+        n.ops = {any(out, cur)};
+        n.regions.resize(2);
+        n.regions[0].insts.push_back(std::move(store));
+        out.insts.push_back(std::move(n));
     }
 
     // A construct whose branches stay branches: same condition, same mask inside.
@@ -279,7 +304,11 @@ private:
         Region& cond = i.regions[0];
         scopes_.push_back({&i, 0});
         Region& nc = n.regions[0];
+        // Once an escape has cleared lanes from run, a later cond and step may have none
+        // (and the first cond none when the loop starts with none).
+        const bool run_shrinks = run_cleared_.count(&i) != 0;
         ValueId r = load(nc, ls.run);
+        if (run_shrinks || may_be_empty_.count(m)) maybe_empty(r);
         ValueId c_cur = lower(cond, 0, cond.insts.size() - 1, nc, r);
         ValueId still = mask_op(nc, Opcode::MaskAnd, c_cur, cond.insts.back().ops[0]);
         store(nc, ls.run, still);
@@ -300,6 +329,7 @@ private:
         if (!i.regions[2].empty()) {
             scopes_.push_back({&i, 2});
             ValueId s = load(n.regions[2], ls.run);
+            if (run_shrinks) maybe_empty(s);
             lower(i.regions[2], 0, i.regions[2].insts.size(), n.regions[2], s);
             scopes_.pop_back();
         }
@@ -323,7 +353,8 @@ private:
         if (d_.exits_masked(i)) {
             // Lanes that escaped while an earlier light ran must stay off.
             SlotId s = innermost_slot();
-            if (s != kNoSlot) lanes = mask_op(body, Opcode::MaskAnd, lanes, load(body, s));
+            if (s != kNoSlot)
+                lanes = maybe_empty(mask_op(body, Opcode::MaskAnd, lanes, load(body, s)));
         }
         lower(i.regions[0], 0, i.regions[0].insts.size(), body, lanes);
         scopes_.pop_back();
@@ -364,23 +395,37 @@ private:
         if (i.op == Opcode::Return && fn_live_ != kNoSlot) clear(out, fn_live_, m);
     }
 
-    // Loops that a masked continue targets need an iter slot apart from run.
-    void find_continue_targets() {
+    // What the masked escapes will clear, known before lowering (a loop's cond is lowered
+    // before its body): loops that a masked continue targets need an iter slot apart from
+    // run; loops whose run a masked escape clears (the same walk as lower_escape's).
+    void find_escape_effects() {
         std::vector<Scope> stack;
         for (const Slot& s : orig_.slots) collect(s.init, stack);
         collect(orig_.body, stack);
     }
+    void note_escape(const Inst& i, const std::vector<Scope>& stack) {
+        int loops = 0;
+        for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
+            const Inst* c = it->inst;
+            bool is_loop_body = c->op == Opcode::Loop && it->region == 1;
+            if ((i.op == Opcode::Break || i.op == Opcode::Continue) && is_loop_body &&
+                ++loops == i.imm) {
+                if (i.op == Opcode::Continue) {
+                    needs_iter_.insert(c);
+                } else {
+                    run_cleared_.insert(c);
+                }
+                return;
+            }
+            if (i.op == Opcode::FnRet && c->op == Opcode::FnBlock) return;
+            if (c->op == Opcode::Loop) run_cleared_.insert(c);
+        }
+    }
     void collect(const Region& r, std::vector<Scope>& stack) {
         for (const Inst& i : r.insts) {
-            if (i.op == Opcode::Continue && d_.is_masked(i)) {
-                int loops = 0;
-                for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
-                    if (it->inst->op == Opcode::Loop && it->region == 1 && ++loops == i.imm) {
-                        needs_iter_.insert(it->inst);
-                        break;
-                    }
-                }
-            }
+            bool escape = i.op == Opcode::Break || i.op == Opcode::Continue ||
+                          i.op == Opcode::FnRet || i.op == Opcode::Return;
+            if (escape && d_.is_masked(i)) note_escape(i, stack);
             for (size_t k = 0; k < i.regions.size(); ++k) {
                 stack.push_back({&i, static_cast<int>(k)});
                 collect(i.regions[k], stack);
@@ -394,6 +439,8 @@ private:
     std::vector<Type> types_;
     Divergence d_;
     std::unordered_set<const Inst*> needs_iter_;
+    std::unordered_set<const Inst*> run_cleared_;
+    std::unordered_set<ValueId> may_be_empty_; // masks that may have no lane left
     std::unordered_map<const Inst*, LoopSlots> loops_;
     std::unordered_map<const Inst*, SlotId> fnblocks_;
     std::vector<Scope> scopes_;
@@ -410,7 +457,8 @@ private:
 // guarantees: fn.masked; every if and loop condition is uniform; a store to a varying
 //   slot, a call.se, or a call with out arguments under varying control carries the
 //   current lane mask; every lighting region carries its entry mask and begins with
-//   mask.light; masked escapes are gone, replaced by updates of mask slots. The lanes
+//   mask.light; masked escapes are gone, replaced by updates of mask slots; a store to a
+//   uniform slot where every lane may have escaped runs under `if any` of the mask. The lanes
 //   each store and call.se affect are exactly those that would run it lane by lane.
 bool run_mask(Function& fn) {
     if (fn.masked) return false;

@@ -82,7 +82,10 @@ surface for_break_continue(float n = 8) {
 //|         %42 = load v.b $loop1.run
 //|         %17 = load u.f32 $i
 //|         %19 = fadd u.f32 %17, %18
-//|         store $i, %19
+//|         %43 = any u.b %42
+//|         if %43 {
+//|             store $i, %19
+//|         }
 //|     }
 //|     %20 = load v.f32 $sum
 //|     %21 = splat v.v3 %20
