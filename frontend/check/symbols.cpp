@@ -30,7 +30,7 @@ Symbol* Scope::find_variable(const std::string& name) {
 }
 
 Symbol* Scope::find_local_variable(const std::string& name) {
-    auto it = variables_.find(name);
+    auto it = variables_.find(std::string_view(name));
     return it == variables_.end() ? nullptr : it->second;
 }
 

@@ -2,8 +2,10 @@
 #pragma once
 
 #include "frontend/syntax/ast.h"
+#include "frontend/syntax/pool_allocator.h"
 
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -87,7 +89,7 @@ public:
 
     Symbol* find_variable(const std::string& name);
     Symbol* find_local_variable(const std::string& name); // this scope only
-    void add_variable(Symbol* symbol) { variables_[symbol->name] = symbol; }
+    void add_variable(Symbol* symbol) { variables_[std::string_view(symbol->name)] = symbol; }
 
     // User functions visible here, innermost scope first.
     void collect_functions(const std::string& name, std::vector<Overload*>& out) const;
@@ -100,7 +102,11 @@ public:
 private:
     Scope* parent_;
     FunctionDecl* function_;
-    std::unordered_map<std::string, Symbol*> variables_;
+    // Keys view the symbols' own names: a symbol outlives every scope and keeps its name
+    // once added. Nodes come from the node pool: a compile fills some 125 and drops them.
+    std::unordered_map<std::string_view, Symbol*, std::hash<std::string_view>, std::equal_to<>,
+                       PoolAllocator<std::pair<const std::string_view, Symbol*>>>
+        variables_;
     std::unordered_map<std::string, std::vector<Overload*>> functions_;
 };
 
