@@ -125,14 +125,35 @@ SlotId Builder::global(std::string_view name, Type t, bool readonly) {
 std::string Builder::unique_slot_name(std::string_view base) {
     auto it = last_suffix_.find(base);
     if (it == last_suffix_.end()) {
-        if (fn_.find_slot(base) == kNoSlot) return std::string(base);
+        if (!may_be_taken(base) || fn_.find_slot(base) == kNoSlot) return std::string(base);
         it = last_suffix_.emplace(std::string(base), 0).first;
     }
     int n = it->second + 1;
     std::string name = std::string(base) + "." + std::to_string(n);
-    for (; fn_.find_slot(name) != kNoSlot; ++n) name = std::string(base) + "." + std::to_string(n + 1);
+    for (; may_be_taken(name) && fn_.find_slot(name) != kNoSlot; ++n)
+        name = std::string(base) + "." + std::to_string(n + 1);
     it->second = n;
     return name;
+}
+
+namespace {
+size_t name_bit(std::string_view name) {
+    if (name.empty()) return 0;
+    auto c = [](char ch) { return static_cast<size_t>(static_cast<unsigned char>(ch)); };
+    return (name.size() * 131 + c(name.front()) * 7 + c(name.back())) % 1024;
+}
+} // namespace
+
+bool Builder::may_be_taken(std::string_view slot_name) {
+    for (; filtered_slots_ < fn_.slots.size(); ++filtered_slots_)
+        taken_names_.set(name_bit(fn_.slots[filtered_slots_].name));
+    return taken_names_.test(name_bit(slot_name));
+}
+
+void Builder::rename_slot(SlotId s, std::string name) {
+    if (s >= fn_.slots.size()) fail("rename_slot: no such slot");
+    fn_.slots[s].name = std::move(name);
+    taken_names_.set(name_bit(fn_.slots[s].name));
 }
 
 SlotId Builder::local(std::string_view name, Type t) {

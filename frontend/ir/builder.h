@@ -5,6 +5,7 @@
 #include "frontend/ir/ir.h"
 
 #include <array>
+#include <bitset>
 #include <functional>
 #include <initializer_list>
 #include <memory>
@@ -71,6 +72,9 @@ public:
     SlotId local(std::string_view name, Type t);
     // A lane-mask slot (type v.b), unique name like local().
     SlotId mask_slot(std::string_view name);
+    // Renames a slot while this builder works (a slot renamed behind its back could be
+    // handed out again by local()).
+    void rename_slot(SlotId s, std::string name);
     // Code between these goes into the parameter's default-value initializer; it should
     // end by storing the default into the parameter. Not nestable; not inside a construct.
     void begin_param_init(SlotId param);
@@ -199,6 +203,7 @@ private:
     void close(int kind);
     void note_type(ValueId v, Type t);
     std::string unique_slot_name(std::string_view base);
+    bool may_be_taken(std::string_view slot_name);
     [[noreturn]] void fail(const char* what) const;
 
     Function& fn_;
@@ -215,6 +220,12 @@ private:
         size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
     };
     std::unordered_map<std::string, int, NameHash, std::equal_to<>> last_suffix_;
+    // One bit per (length, first and last character) of every slot name: a name whose bit
+    // is clear is free without a scan of the slots (most are: a shader's own variables).
+    // Slots appended behind the builder's back (fn.add_slot) are taken in when the next
+    // name is asked for; ids below filtered_slots_ are in.
+    std::bitset<1024> taken_names_;
+    size_t filtered_slots_ = 0;
 };
 
 } // namespace sljit::ir

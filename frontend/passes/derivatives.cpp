@@ -298,7 +298,8 @@ SlotId Context::hidden_global(std::string_view name, Kind kind) {
         if (slot.kind == SlotKind::Global)
             return slot.type.kind == kind && !slot.type.is_array() ? s : kNoSlot;
         if (slot.kind != SlotKind::Local) return kNoSlot;
-        slot.name = fn_.unique_slot_name(std::string(name) + ".local"); // internal: free to rename
+        // An internal local is free to rename: the global takes its name.
+        b_.rename_slot(s, fn_.unique_slot_name(std::string(name) + ".local"));
     }
     Slot g;
     g.name = name;
