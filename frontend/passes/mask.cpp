@@ -192,18 +192,18 @@ private:
         for (size_t k = begin; k < end; ++k) {
             Inst& i = in.insts[k];
             switch (i.op) {
-            case Opcode::If: lower_if(i, out, cur); break;
+            case Opcode::If:
             case Opcode::Loop:
-                if (d_.is_masked(i)) {
-                    lower_masked_loop(i, out, cur);
-                } else {
-                    lower_nested(i, out, cur);
-                }
-                break;
-            case Opcode::FnBlock: lower_fnblock(i, out, cur); break;
+            case Opcode::FnBlock:
             case Opcode::Illuminance:
             case Opcode::Illuminate:
-            case Opcode::Solar: lower_lighting(i, out, cur); break;
+            case Opcode::Solar:
+                if (may_be_empty_.count(cur) && !is_varying_if(i)) {
+                    lower_when_live(i, out, cur);
+                } else {
+                    lower_construct(i, out, cur);
+                }
+                break;
             case Opcode::Break:
             case Opcode::Continue:
             case Opcode::FnRet:
@@ -226,6 +226,39 @@ private:
             if (!i.regions.empty() && d_.exits_masked(i)) cur = reload(out, cur);
         }
         return cur;
+    }
+
+    void lower_construct(Inst& i, Region& out, ValueId cur) {
+        switch (i.op) {
+        case Opcode::If: lower_if(i, out, cur); break;
+        case Opcode::Loop:
+            if (d_.is_masked(i)) {
+                lower_masked_loop(i, out, cur);
+            } else {
+                lower_nested(i, out, cur);
+            }
+            break;
+        case Opcode::FnBlock: lower_fnblock(i, out, cur); break;
+        default: lower_lighting(i, out, cur); break;
+        }
+    }
+
+    bool is_varying_if(const Inst& i) const {
+        return i.op == Opcode::If && i.ops[0] < types_.size() && types_[i.ops[0]].varying;
+    }
+
+    // Where every lane may have escaped, a construct runs only when some lane is live, as
+    // lane by lane: a uniform loop must not spin with its counter's stores skipped. (A
+    // varying if tests each side's lanes already.)
+    void lower_when_live(Inst& i, Region& out, ValueId cur) {
+        Inst n;
+        n.op = Opcode::If;
+        n.ops = {any(out, cur)};
+        n.regions.resize(2);
+        may_be_empty_.erase(cur);
+        lower_construct(i, n.regions[0], cur);
+        may_be_empty_.insert(cur);
+        out.insts.push_back(std::move(n));
     }
 
     // A straight-line instruction runs under the current mask when it writes lanes.
@@ -269,8 +302,8 @@ private:
     }
 
     void lower_if(Inst& i, Region& out, ValueId cur) {
+        if (!is_varying_if(i)) return lower_nested(i, out, cur);
         ValueId c = i.ops[0];
-        if (c >= types_.size() || !types_[c].varying) return lower_nested(i, out, cur);
         // Each side runs under its own mask, and only when some lane takes it.
         ValueId m = materialize(cur);
         ValueId side[2] = {kNoValue, kNoValue};
@@ -304,11 +337,10 @@ private:
         Region& cond = i.regions[0];
         scopes_.push_back({&i, 0});
         Region& nc = n.regions[0];
-        // Once an escape has cleared lanes from run, a later cond and step may have none
-        // (and the first cond none when the loop starts with none).
+        // Once an escape has cleared lanes from run, a later cond and step may have none.
         const bool run_shrinks = run_cleared_.count(&i) != 0;
         ValueId r = load(nc, ls.run);
-        if (run_shrinks || may_be_empty_.count(m)) maybe_empty(r);
+        if (run_shrinks) maybe_empty(r);
         ValueId c_cur = lower(cond, 0, cond.insts.size() - 1, nc, r);
         ValueId still = mask_op(nc, Opcode::MaskAnd, c_cur, cond.insts.back().ops[0]);
         store(nc, ls.run, still);
@@ -457,9 +489,10 @@ private:
 // guarantees: fn.masked; every if and loop condition is uniform; a store to a varying
 //   slot, a call.se, or a call with out arguments under varying control carries the
 //   current lane mask; every lighting region carries its entry mask and begins with
-//   mask.light; masked escapes are gone, replaced by updates of mask slots; a store to a
-//   uniform slot where every lane may have escaped runs under `if any` of the mask. The lanes
-//   each store and call.se affect are exactly those that would run it lane by lane.
+//   mask.light; masked escapes are gone, replaced by updates of mask slots; where every
+//   lane may have escaped, a store to a uniform slot and a construct run under `if any` of
+//   the mask. The lanes each store and call.se affect are exactly those that would run it
+//   lane by lane.
 bool run_mask(Function& fn) {
     if (fn.masked) return false;
     Masker(fn).run();
