@@ -1,15 +1,24 @@
-// The gradient sets of runtime/ref/noise.cpp as lane tables, for targets whose permutes index
-// a set in few instructions: AVX-512 (vpermps: 16 entries, vpermt2ps: 32) for 2-D, 3-D and
-// 4-D, AVX2 (vpermps: 8 entries) for 2-D and, as two halves and a blend, 3-D. g·d is then the reference's own sum, in its order: the
-// first product, then one fused multiply-add per further coordinate. Each product is exact
-// (g is 0, ±1 or ±2), so a fused multiply-add rounds exactly as the reference's add of that
-// product does: the bits are the reference's, signs of zero included, in fewer instructions
-// than selecting and negating coordinates by hash bits. Per-target sources only.
+// The gradient sets of runtime/ref/noise.cpp as lane tables, for targets that look a set up
+// in few instructions: AVX-512 by vpermps (16 entries) and vpermt2ps (32) for 2-D, 3-D and
+// 4-D; AVX2 by vpermps (8 entries) for 2-D and by vpshufb (16 bytes) for 3-D. g·d is then the
+// reference's own sum, in its order: the first product, then one fused multiply-add per
+// further coordinate. Each product is exact (g is 0, ±1 or ±2), so a fused multiply-add
+// rounds exactly as the reference's add of that product does: the bits are the reference's,
+// signs of zero included, in fewer instructions than selecting and negating coordinates by
+// hash bits. Per-target sources only.
 #pragma once
 
 #include "runtime/simd/vec.h"
 
 namespace sljit::rt::HWY_NAMESPACE {
+
+// What the caller multiplies the offsets handed to gradient_dot by: 2 where the gradients
+// are read as halves (AVX2's 3-D byte tables, below), else 1.
+#if HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
+template <int D> inline constexpr float kOffsetScale = D == 3 ? 2.0f : 1.0f;
+#else
+template <int D> inline constexpr float kOffsetScale = 1.0f;
+#endif
 
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
 template <int D> inline constexpr bool kTableGradients = D >= 2;
@@ -60,13 +69,46 @@ template <int kEntries> HWY_INLINE VF table_lookup(const float* table, VU h) {
     return VF{_mm512_permutex2var_ps(hn::Load(DF(), table).raw, h.raw, hn::Load(DF(), table + 16).raw)};
 }
 #elif HWY_ARCH_X86 && HWY_TARGET == HWY_AVX2
-// vpermps reads the low three bits of each index; 16 entries take one permute per half and
-// a blend on bit 3 (vblendvps reads only the sign bit).
+// vpermps reads the low three bits of each index (3-D's sixteen entries: by byte, below).
 template <int kEntries> HWY_INLINE VF table_lookup(const float* table, VU h) {
-    const __m256 low = _mm256_permutevar8x32_ps(hn::Load(DF(), table).raw, h.raw);
-    if constexpr (kEntries <= 8) return VF{low};
-    const __m256 high = _mm256_permutevar8x32_ps(hn::Load(DF(), table + 8).raw, h.raw);
-    return VF{_mm256_blendv_ps(low, high, _mm256_castsi256_ps(_mm256_slli_epi32(h.raw, 28)))};
+    static_assert(kEntries <= 8);
+    return VF{_mm256_permutevar8x32_ps(hn::Load(DF(), table).raw, h.raw)};
+}
+
+// 3-D's sixteen entries by vpshufb, which looks a byte up in a 16-byte table per 128-bit
+// half in one instruction, where sixteen floats take two vpermps and a blend. Each component
+// is read as a float whose low three bytes are zero, its top byte from the table: 0x3F for
+// +0.5, 0xBF for -0.5, 0 for 0. The offsets come doubled (kOffsetScale), and 0.5·(2·d) is
+// d exactly, so every product, and so every sum, is the reference's.
+struct ByteGradientTables {
+    alignas(32) uint8_t g3[3][32]; // entry i in bytes i and 16 + i (both halves)
+};
+
+constexpr ByteGradientTables make_byte_gradient_tables() {
+    ByteGradientTables t{};
+    for (int d = 0; d < 3; ++d)
+        for (int i = 0; i < 32; ++i) {
+            const float g = kGradientTables.g3[d][i & 15];
+            t.g3[d][i] = g > 0 ? 0x3F : (g < 0 ? 0xBF : 0x00);
+        }
+    return t;
+}
+
+inline constexpr ByteGradientTables kByteGradientTables = make_byte_gradient_tables();
+
+// g·d for the corner hash h, the offsets d doubled: h's low four bits index byte 3 of each
+// lane, bytes 0 to 2 take index 0x80, which reads as 0.
+HWY_INLINE VF byte_table_gradient_dot(VU h, const VF (&d)[3]) {
+    const VU index =
+        hn::Or(hn::ShiftLeft<24>(hn::And(h, constant_u32<15>())), constant_u32<0x00808080u>());
+    VF g[3];
+#pragma GCC unroll 3
+    for (int k = 0; k < 3; ++k) {
+        const __m256i table =
+            _mm256_load_si256(reinterpret_cast<const __m256i*>(kByteGradientTables.g3[k]));
+        g[k] = VF{_mm256_castsi256_ps(_mm256_shuffle_epi8(table, index.raw))};
+    }
+    return hn::MulAdd(g[2], d[2], hn::MulAdd(g[1], d[1], g[0] * d[0]));
 }
 #endif
 
@@ -83,7 +125,11 @@ HWY_INLINE VF table_gradient_dot(const float (&table)[D][N], VU h, const VF (&d)
 
 template <int D> HWY_INLINE VF table_gradient_dot(VU h, const VF (&d)[D]) {
     if constexpr (D == 2) return table_gradient_dot<8>(kGradientTables.g2, h, d);
+#if HWY_TARGET == HWY_AVX2
+    else if constexpr (D == 3) return byte_table_gradient_dot(h, d);
+#else
     else if constexpr (D == 3) return table_gradient_dot<16>(kGradientTables.g3, h, d);
+#endif
     else return table_gradient_dot<32>(kGradientTables.g4, h, d);
 }
 #endif

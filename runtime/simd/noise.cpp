@@ -195,7 +195,7 @@ HWY_INLINE void lerp_levels(const Corners<D>* const (&c)[N], VF (&value)[N][1 <<
 }
 
 // The offset of corner k from the point along each dimension: frac, or frac - 1 where bit d
-// of k is set.
+// of k is set, times kOffsetScale<D> (gradient_tables.h).
 template <int D> struct Offsets {
     VF below[D], above[D];
 };
@@ -229,8 +229,10 @@ HWY_INLINE void gradient_noise_chains(const Corners<D>* const (&c)[sizeof...(kSe
     for (int n = 0; n < N; ++n)
 #pragma GCC unroll 4
         for (int d = 0; d < D; ++d) {
-            o[n].below[d] = c[n]->frac[d];
-            o[n].above[d] = c[n]->frac[d] - constant<1.0f>();
+            // Exact: the sum of a float with itself, the difference of two floats scaled by 2.
+            const VF frac = c[n]->frac[d];
+            o[n].below[d] = kOffsetScale<D> == 1.0f ? frac : frac + frac;
+            o[n].above[d] = o[n].below[d] - constant<kOffsetScale<D>>();
         }
     VF value[N][kCorners];
     if constexpr (D == 1) {
