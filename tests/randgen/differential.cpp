@@ -176,18 +176,25 @@ BatchD to_double(const Batch& b) {
     return d;
 }
 
-// Moves the varying geometric inputs by up to `amplitude` relative: float rounding of what
-// is computed from them is what may flip a comparison. Uniform inputs (ncomps, time, E) and
-// per-grid constants (du, dv, alpha) are exact in both precisions and so are left alone.
+// Moves the geometric inputs by up to `amplitude` relative: float rounding of what is
+// computed from them is what may flip a comparison. du and dv move too: exact in both
+// precisions, but what is computed from them is not (filterstep(dv, dv, du) is 0 in double,
+// 3e-8 in float, and normalize() of that is a unit vector or 0: randgen seed 7100246). The
+// other uniform inputs (ncomps, time, E) and alpha are left alone.
 BatchD perturbed(const BatchD& b, uint64_t salt, double amplitude) {
     BatchD p = b;
     for (auto& [name, var] : p) {
-        if (!kPerturbed.count(name)) continue;
+        const bool grid_step = name == "du" || name == "dv";
+        if (!kPerturbed.count(name) && !grid_step) continue;
         for (int c = 0; c < var.components; ++c)
             for (size_t i = 0; i < p.count(); ++i) {
                 // One factor per (point, component) whatever the variable, so inputs that
                 // are equal (s and u, t and v, I and P) stay equal, as they are in float.
-                uint64_t h = (salt * 0x9E3779B97F4A7C15ull) ^ (uint64_t(i) << 8) ^ uint64_t(c);
+                // du and dv get one factor each for the grid (they are uniform), apart from
+                // the points', which would scale u and du alike and keep u < du as it was.
+                uint64_t key = grid_step ? ~uint64_t(name == "du")
+                                         : (uint64_t(i) << 8) ^ uint64_t(c);
+                uint64_t h = (salt * 0x9E3779B97F4A7C15ull) ^ key;
                 h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
                 h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
                 h ^= h >> 31;

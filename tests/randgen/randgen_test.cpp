@@ -125,6 +125,16 @@ TEST(RandgenHarness, SetsAsideIllConditionedLanes) {
     EXPECT_LE(r.ill_conditioned, 3 * r.lanes / 9); // the three columns with s < 0.3
 }
 
+// filterstep(dv, dv, du) is 0 in double and 3e-8 in float, which normalize() makes a unit
+// vector: only moving du and dv shows those lanes ill-conditioned (randgen seed 7100246).
+TEST(RandgenHarness, SetsAsideResidueOfTheGridSteps) {
+    DiffResult r = run_differential(
+        "surface residue() { Ci = s < 0.3 ? color normalize(vector filterstep(dv, dv, du,\n"
+        "    \"filter\", \"box\")) : color (s); }", {});
+    EXPECT_TRUE(r.problems.empty()) << r.problems[0];
+    EXPECT_EQ(r.ill_conditioned, 3 * r.lanes / 9); // the three columns with s < 0.3
+}
+
 // A program whose outputs are mostly rounding noise is left out of float vs double as a
 // whole: the dot product of a cross product with one of its factors is 0 plus noise.
 TEST(RandgenHarness, SetsAsideAChaoticProgram) {
