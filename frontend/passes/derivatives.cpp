@@ -16,14 +16,11 @@ using derivs::Dir;
 // computed right after it with ordinary ops (and calls); a varying slot that carries them
 // has companion slots `$x.du`, `$x.dv` stored wherever x is stored, so control flow needs
 // nothing special and the mask pass masks those stores like any other. A function without
-// kDerivs calls is left alone after one scan.
+// kDerivs calls is left alone after one scan (find_needs's).
 bool run_derivatives(Function& fn) {
-    bool any = false;
-    walk(fn, [&](const Inst& i) {
-        any = any || derivs::classify_call(i) != derivs::DerivCall::None;
-    });
-    if (!any) return false;
-    derivs::Context cx(fn, derivs::find_needs(fn));
+    derivs::Needs needs = derivs::find_needs(fn);
+    if (!needs.any_call) return false;
+    derivs::Context cx(fn, std::move(needs));
     return cx.run();
 }
 
@@ -40,9 +37,6 @@ Context::Context(Function& fn, Needs needs)
     replacement_.assign(fn.next_value, kNoValue);
     companions_.assign(fn.slots.size(), Companions{});
     stored_in_body_.assign(fn.slots.size(), false);
-    walk(fn, [&](const Inst& i) {
-        if (i.op == Opcode::Const && i.type.kind == Kind::Str) const_strings_[i.result] = i.name;
-    });
 }
 
 bool Context::run() {
@@ -64,9 +58,6 @@ bool Context::run() {
         fn_.slots[s].init = std::move(init);
     }
     rewrite_root(fn_.body, true);
-    bool replaced = false;
-    for (ValueId r : replacement_) replaced = replaced || r != kNoValue;
-    if (replaced) replace_values(fn_, replacement_);
     return true;
 }
 
@@ -123,10 +114,23 @@ void Context::rewrite_root(Region& root, bool is_body) {
     if (is_body) init_interface_companions();
     rewrite_region(root);
     if (!prologue_.empty()) {
+        for (Inst& i : prologue_) resolve_operands(i);
         root.insts.insert(root.insts.begin(), std::make_move_iterator(prologue_.begin()),
                           std::make_move_iterator(prologue_.end()));
         prologue_.clear();
     }
+}
+
+// Uses come after their definition in the rewrite's order (a region before the code after
+// its construct), so an instruction is resolved once, when it is rewritten or emitted.
+inline void Context::resolve_operands(Inst& i) const {
+    if (!any_replaced_) return;
+    auto resolve = [&](ValueId& v) {
+        while (v < replacement_.size() && replacement_[v] != kNoValue && replacement_[v] != v)
+            v = replacement_[v];
+    };
+    for (ValueId& v : i.ops) resolve(v);
+    resolve(i.mask);
 }
 
 // Most instructions need nothing emitted after them: a region stays in place up to the
@@ -136,6 +140,7 @@ void Context::rewrite_region(Region& r) {
     bool rebuilding = false;
     for (size_t k = 0; k < r.insts.size(); ++k) {
         bool keep = rewrite_inst(r.insts[k]);
+        if (keep) resolve_operands(r.insts[k]);
         if (!rebuilding && keep && scratch_.insts.empty()) continue;
         if (!rebuilding) {
             rebuilding = true;
@@ -231,11 +236,16 @@ void Context::set_partials(ValueId v, ValueId du, ValueId dv) {
 }
 
 void Context::replace(ValueId old_value, ValueId with) {
-    if (old_value < replacement_.size()) replacement_[old_value] = with;
+    if (old_value >= replacement_.size()) return;
+    replacement_[old_value] = with;
+    any_replaced_ = true;
 }
 
 void Context::flush_into(std::vector<Inst>& out) {
-    for (Inst& i : scratch_.insts) out.push_back(std::move(i));
+    for (Inst& i : scratch_.insts) {
+        resolve_operands(i);
+        out.push_back(std::move(i));
+    }
     scratch_.insts.clear();
 }
 

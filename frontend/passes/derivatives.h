@@ -9,7 +9,6 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 namespace sljit::passes::derivs {
@@ -45,6 +44,9 @@ struct Needs {
     std::vector<bool> value; // by value id
     std::vector<bool> slot;  // by slot id: some load of it needs derivatives
     bool any_call = false;   // the function has a kDerivs call at all
+    // String constants naming a projective space (screen, raster, NDC): a transform to or
+    // from one is not affine.
+    std::vector<ir::ValueId> projective_spaces;
 };
 Needs find_needs(const ir::Function& fn);
 
@@ -124,6 +126,7 @@ private:
     ir::ValueId st_partial(bool is_s, Dir d);
     void set_partials(ir::ValueId v, ir::ValueId du, ir::ValueId dv);
     void replace(ir::ValueId old_value, ir::ValueId with);
+    void resolve_operands(ir::Inst& i) const; // replaced values become their replacements
     void flush_into(std::vector<ir::Inst>& out); // moves scratch_'s code to the end of out
     // Runs `emit` with its instructions going to the prologue of the current root region.
     template <class F> ir::ValueId in_prologue(F&& emit);
@@ -142,9 +145,9 @@ private:
     ir::Builder b_;
     std::vector<ir::ValueId> du_, dv_;      // partials by value id (original ids only)
     std::vector<ir::ValueId> replacement_;  // value → what it became (kNoValue: itself)
+    bool any_replaced_ = false;
     std::vector<Companions> companions_;    // by slot id
     std::vector<bool> stored_in_body_;      // interface slots the body writes
-    std::unordered_map<ir::ValueId, std::string> const_strings_; // space names, by value
     std::vector<ir::Inst> prologue_;        // code for the start of the current root
     bool in_body_ = false;                  // rebuilding the body (not an initializer)
     // Per root: cached prologue values (zeros by kind, spacings, sources by slot).

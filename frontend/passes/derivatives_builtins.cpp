@@ -3,6 +3,7 @@
 // pure built-in (noise, spline, …) — what a grid renderer such as PRMan computes.
 #include "frontend/passes/derivatives.h"
 
+#include <algorithm>
 #include <numbers>
 #include <string>
 
@@ -25,15 +26,6 @@ ValueId choose_side(Context& cx, Opcode test, ValueId a, ValueId b, ValueId da, 
     }
     return bd.make3(c[0], c[1], c[2]);
 }
-
-namespace {
-
-// Space names whose transform divides by depth: their derivatives are not linear.
-bool projective_space(std::string_view name) {
-    return name == "screen" || name == "raster" || name == "NDC";
-}
-
-} // namespace
 
 ValueId Context::forward_difference(const Inst& call, std::span<const ValueId> arg_partials,
                                     Dir d) {
@@ -180,10 +172,9 @@ ValueId Context::derive_call(const Inst& i, Dir d) {
     if (plain && (base == "transform" || base == "vtransform" || base == "ntransform") &&
         n >= 2 && !args.empty()) {
         bool projective = false;
-        for (size_t k = 0; k + 1 < n; ++k) {
-            auto it = const_strings_.find(x(k));
-            projective = projective || (it != const_strings_.end() && projective_space(it->second));
-        }
+        const std::vector<ValueId>& spaces = needs_.projective_spaces;
+        for (size_t k = 0; k + 1 < n; ++k)
+            projective = projective || std::find(spaces.begin(), spaces.end(), x(k)) != spaces.end();
         // A space name known only at run time, or a matrix: treated as affine.
         if (!projective || base != "transform") {
             ValueId dp = p(n - 1);

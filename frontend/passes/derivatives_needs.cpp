@@ -73,6 +73,11 @@ bool has_zero_derivative(const Inst& call) {
 
 namespace {
 
+// Space names whose transform divides by depth: their derivatives are not linear.
+bool projective_space(std::string_view name) {
+    return name == "screen" || name == "raster" || name == "NDC";
+}
+
 bool differentiable(Kind k) { return k == Kind::F32 || k == Kind::V3 || k == Kind::M44; }
 
 class NeedsWalk {
@@ -106,6 +111,8 @@ private:
             needs_.any_call = true;
             calls_.push_back(&i);
         }
+        if (i.op == Opcode::Const && i.type.kind == Kind::Str && projective_space(i.name))
+            needs_.projective_spaces.push_back(i.result);
     }
 
     // stored_ by slot, in walk order (a counting sort): slot s's values are
