@@ -117,6 +117,17 @@ TEST(RandgenHarness, RunsALitProgram) {
     EXPECT_LT(r.ill_conditioned, r.lanes);
 }
 
+// The link folds the return to uniform and every store to Ci away: Ci keeps its 0, as in the
+// generic run, and is no missing output (seed 9007621).
+TEST(RandgenHarness, LinkedAwayOutputKeepsItsValue) {
+    DiffOptions linked;
+    linked.link = true;
+    DiffResult r = run_differential(
+        "surface gone(string k = \"world\") { if (k != \"camera\") return; Ci = s; }", linked);
+    EXPECT_TRUE(r.compiled);
+    EXPECT_TRUE(r.problems.empty()) << r.problems[0];
+}
+
 TEST(RandgenHarness, SetsAsideIllConditionedLanes) {
     DiffResult r = run_differential(
         "surface chaos() { Ci = s < 0.3 ? color cellnoise(P * 1e6) : color (s); }", {});
