@@ -229,6 +229,14 @@ void StageMessages::add_exports(ShaderProgram& p) const {
     }
 }
 
+StageMessages::Run::Run(const StageMessages& messages, Batch& batch) : messages_(messages), batch_(batch) {
+    for (const Export& e : messages_.exports_)
+        if (Batch::Variable* v = batch_.find(e.variable)) {
+            callers_hidden_.emplace_back(e.variable, std::move(*v));
+            batch_.remove(e.variable);
+        }
+}
+
 void StageMessages::Run::before(ir::ShaderKind stage) {
     for (const Export& e : messages_.exports_) {
         if (e.stage != stage || e.output) continue;
@@ -259,6 +267,7 @@ void StageMessages::Run::after(ir::ShaderKind stage) {
 StageMessages::Run::~Run() {
     for (const Export& e : messages_.exports_) batch_.remove(e.variable);
     for (auto& [name, v] : saved_) batch_.add(name, v.components) = std::move(v);
+    for (auto& [name, v] : callers_hidden_) batch_.add(name, v.components) = std::move(v);
 }
 
 } // namespace sljit::jit

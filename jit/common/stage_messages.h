@@ -31,10 +31,12 @@ public:
 
     // The batch variables of one group run: a stage's exported parameters moved to their
     // hidden names after it ran (the batch's own variables of those names put back), all of
-    // them removed at the end, so that the batch ends as interp::run_group leaves it.
+    // them removed at the end, so that the batch ends as interp::run_group leaves it. A hidden
+    // name ("displacement:Km") is no SL identifier, so no shader reads it; a batch variable
+    // the caller gave that name is set aside for the run and put back, so it cannot collide.
     class Run {
     public:
-        Run(const StageMessages& messages, Batch& batch) : messages_(messages), batch_(batch) {}
+        Run(const StageMessages& messages, Batch& batch);
         ~Run();
         Run(const Run&) = delete;
         Run& operator=(const Run&) = delete;
@@ -45,6 +47,7 @@ public:
         const StageMessages& messages_;
         Batch& batch_;
         std::vector<std::pair<std::string, Batch::Variable>> saved_;
+        std::vector<std::pair<std::string, Batch::Variable>> callers_hidden_; // the caller's own of those names
     };
 
     // Whether a stage's parameters travel through the batch (else Run has nothing to do).

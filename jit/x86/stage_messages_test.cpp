@@ -143,6 +143,25 @@ TEST(X86StageMessages, ExportsLeaveTheBatchAsTheInterpreterDoes) {
     expect_same(g, "carrier → asker, batch with wobble", with_wobble);
 }
 
+// The caller's own batch variables named as the hidden ones that carry the displacement's
+// parameters ("displacement:bump"): no shader reads them, and the run leaves them as given.
+const Batch& with_hidden_names(Batch& b) {
+    auto& w = b.add("displacement:wobble", 1);
+    auto& bump = b.add("displacement:bump", 3);
+    for (size_t i = 0; i < b.count(); ++i) {
+        w.at(0, i) = float(i) + 0.5f;
+        for (int c = 0; c < 3; ++c) bump.at(c, i) = float(c) - float(i);
+    }
+    return b;
+}
+
+TEST(X86StageMessages, HiddenNamesCannotCollideWithTheCallersVariables) {
+    Group g;
+    g.displacement = text_shader(kDisplacement);
+    g.surface = text_shader(kSurface);
+    expect_same(g, "carrier → asker, batch with displacement:wobble and displacement:bump", with_hidden_names);
+}
+
 // An atmosphere reading the surface after it ran (an output it computed, a setting) and
 // the displacement through the surface's run; the surface and the displacement read the
 // atmosphere's and the surface's bound constants before those run.
