@@ -68,6 +68,7 @@ public:
     bool is_jit() const override { return true; }
     size_t code_size() const override { return shader_->code_size(); }
     int spill_count() const override { return shader_->spill_count(); }
+    std::map<std::string, uint32_t> fallback_calls() const override { return shader_->fallback_calls(); }
 
 private:
     std::unique_ptr<x86::Shader> shader_;

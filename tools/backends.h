@@ -8,6 +8,8 @@
 #include "jit/interp/interpreter.h"
 #include "sljit/batch.h"
 
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +27,8 @@ public:
     virtual bool is_jit() const { return false; }
     virtual size_t code_size() const { return 0; } // bytes of machine code (JIT only)
     virtual int spill_count() const { return 0; }  // register-allocator spills (JIT only)
+    // JIT only: callee → its sites that run the interpreter's built-in block by block.
+    virtual std::map<std::string, uint32_t> fallback_calls() const { return {}; }
 };
 
 // Every backend name this build knows, in the order --bench reports them.

@@ -14,6 +14,7 @@
 #endif
 
 #include <cstring>
+#include <map>
 #include <optional>
 #include <cstdio>
 #include <cstdlib>
@@ -121,8 +122,18 @@ struct BackendFigures {
     double points_per_s_threads = 0; // with --threads (0 when 1)
     size_t code_bytes = 0;
     int spills = 0;
+    std::map<std::string, uint32_t> fallback_calls; // callee → sites (JIT only)
     std::string error;
 };
+
+// "name xN, …": the calls the JIT hands to the interpreter's built-ins, which run block by
+// block and are what makes a shader slow on the JIT.
+std::string describe_fallbacks(const std::map<std::string, uint32_t>& calls) {
+    std::string text;
+    for (const auto& [callee, sites] : calls)
+        text += (text.empty() ? "" : ", ") + callee + (sites > 1 ? " x" + std::to_string(sites) : "");
+    return text;
+}
 
 template <typename T>
 void measure_throughput(const CompiledShader& shader, const BenchArgs& a,
@@ -174,6 +185,10 @@ void print_table(const BenchArgs& a, const std::string& file, const TimingSummar
         if (a.threads > 1) std::printf(" %12.3f", f.points_per_s_threads * 1e-6);
         std::printf(" %10zu %6d\n", f.code_bytes, f.spills);
     }
+    for (const BackendFigures& f : figs)
+        if (f.error.empty() && !f.fallback_calls.empty())
+            std::printf("%s calls through the interpreter: %s\n", f.name.c_str(),
+                        describe_fallbacks(f.fallback_calls).c_str());
 }
 
 std::string json_escape(const std::string& s) {
@@ -210,11 +225,17 @@ void print_json(const BenchArgs& a, const std::string& file, const TimingSummary
         std::printf(", \"ir_to_code_us\": {\"median\": %.3f, \"min\": %.3f}"
                     ", \"source_to_code_us\": {\"median\": %.3f, \"min\": %.3f}"
                     ", \"points_per_s\": %.1f, \"points_per_s_threads\": %.1f"
-                    ", \"code_bytes\": %zu, \"spills\": %d}",
+                    ", \"code_bytes\": %zu, \"spills\": %d, \"fallback_calls\": {",
                     f.compile_us.median, f.compile_us.min,
                     front.median + link.us.median + f.compile_us.median,
                     front.min + link.us.min + f.compile_us.min, f.points_per_s, f.points_per_s_threads,
                     f.code_bytes, f.spills);
+        const char* sep = "";
+        for (const auto& [callee, sites] : f.fallback_calls) {
+            std::printf("%s\"%s\": %u", sep, json_escape(callee).c_str(), sites);
+            sep = ", ";
+        }
+        std::printf("}}");
     }
     std::printf("\n]}\n");
 }
@@ -348,6 +369,7 @@ int cmd_bench(int argc, char** argv) {
             f.compile_us = summarize(us);
             f.code_bytes = shader->code_size();
             f.spills = shader->spill_count();
+            f.fallback_calls = shader->fallback_calls();
             if (shader->is_double()) measure_throughput<double>(*shader, a, opts, f);
             else measure_throughput<float>(*shader, a, opts, f);
         }

@@ -224,6 +224,7 @@ bool Lowering::lower_space_transform(const ir::Inst& inst) {
                            form->spaces == 2 ? *regs(inst.ops[1]).const_string : std::string());
     site.result = ir::uniform(Kind::M44);
     site.result_offset = matrix;
+    site.once_per_run = true;
     program_.sites.push_back(std::move(site));
     ops_.call_helper(&broadcast_run_matrix, uint32_t(program_.sites.size() - 1));
     ops_.call_kernel(kernel, matrix, out);

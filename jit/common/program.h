@@ -51,6 +51,8 @@ struct CallSite {
     // trace(), transmission(), occlusion(), indirectdiffuse(): the empty world's answer
     // (black, white, 0) on every lane whatever the rays (call_memo.h).
     bool empty_world_ray = false;
+    // broadcast_run_matrix's site (a named space's matrix, once per run), not a fallback.
+    bool once_per_run = false;
 };
 
 // A helper call made by a light's code inlined in the surface's: run `fn` with the light's

@@ -4,6 +4,7 @@
 #include "jit/x86/x86_jit.h"
 
 #include "jit/common/batch_runner.h"
+#include "jit/common/call_census.h"
 #include "jit/common/group_layout.h"
 #include "jit/common/group_stages.h"
 #include "jit/common/lowering.h"
@@ -222,6 +223,13 @@ std::unique_ptr<Shader> Shader::build(const ir::Function& fn, const ParamMap* pa
     shader->spill_count_ = ops.stack_bytes() / (ops.width() * 4);
     shader->code_ = std::move(c);
     return shader;
+}
+
+std::map<std::string, uint32_t> Shader::fallback_calls() const {
+    std::map<std::string, uint32_t> census;
+    if (stages_.empty()) jit::count_fallback_sites(*program_, census);
+    for (const auto& stage : stages_) jit::count_fallback_sites(*stage->program_, census);
+    return census;
 }
 
 std::vector<std::string> Shader::run(Batch& batch, const interp::RunOptions& options) const {

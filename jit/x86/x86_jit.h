@@ -8,6 +8,7 @@
 #include "sljit/batch.h"
 
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,9 @@ public:
     Target target() const { return target_; }
     size_t code_size() const { return code_size_; } // bytes of machine code
     int spill_count() const { return spill_count_; } // stack slots the allocator used
+    // The call sites that run the interpreter's built-in block by block (jit/common/call_census.h),
+    // by callee, over every stage and light.
+    std::map<std::string, uint32_t> fallback_calls() const;
 
 private:
     Shader() = default;
