@@ -30,6 +30,8 @@ Symbol* Scope::find_variable(const std::string& name) {
 }
 
 Symbol* Scope::find_local_variable(const std::string& name) {
+    // Most block scopes declare nothing: a lookup through them should not hash the name.
+    if (variables_.empty()) return nullptr;
     auto it = variables_.find(std::string_view(name));
     return it == variables_.end() ? nullptr : it->second;
 }

@@ -91,9 +91,27 @@ TokenKind keyword_kind(std::string_view w) {
     return TokenKind::Identifier;
 }
 
-bool is_ident_start(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
+// Character classes by byte: the lexer asks for every character, and one load is cheaper
+// than the range tests.
+enum CharClass : uint8_t {
+    kBlank = 1,      // space, tab, CR, form feed, vertical tab, and 0x1a (the DOS end-of-file
+                     // mark some old shader files still end with); not the newline
+    kIdentStart = 2, // letters and '_'
+    kDigit = 4,
+};
+constexpr std::array<uint8_t, 256> kCharClasses = [] {
+    std::array<uint8_t, 256> t{};
+    for (int c = 0; c < 256; ++c) {
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v' || c == '\x1a')
+            t[c] = kBlank;
+        if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_') t[c] = kIdentStart;
+        if (c >= '0' && c <= '9') t[c] = kDigit;
+    }
+    return t;
+}();
+uint8_t char_class(char c) { return kCharClasses[static_cast<unsigned char>(c)]; }
+
+bool is_ident_start(char c) { return char_class(c) & kIdentStart; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 class Lexer {
@@ -153,9 +171,10 @@ private:
     void skip_space() {
         while (pos_ < text_.size()) {
             char c = text_[pos_];
-            // 0x1a: the DOS end-of-file mark some old shader files still end with.
-            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' ||
-                c == '\x1a') {
+            if (char_class(c) & kBlank) {
+                ++column_;
+                ++pos_;
+            } else if (c == '\n') {
                 advance();
             } else if (c == '/' && peek(1) == '/') {
                 // The preprocessor removes comments; plain text given to lex() may keep them.
@@ -202,12 +221,11 @@ private:
         char c = peek();
         if (is_ident_start(c)) {
             size_t end = pos_ + 1;
-            while (end < text_.size() && (is_ident_start(text_[end]) || is_digit(text_[end])))
-                ++end;
+            while (end < text_.size() && (char_class(text_[end]) & (kIdentStart | kDigit))) ++end;
             std::string_view word = text_.substr(pos_, end - pos_);
             advance_within_line(end);
             t.kind = keyword_kind(word);
-            t.text = std::string(word);
+            t.text.assign(word);
             return true;
         }
         if (is_digit(c) || (c == '.' && is_digit(peek(1)))) return lex_number(t);
@@ -227,7 +245,7 @@ private:
         // C-style suffixes (1.0f) appear in shaders ported from C; accept and ignore them.
         if (peek() == 'f' || peek() == 'F') advance();
         t.kind = TokenKind::Number;
-        t.text = std::string(text_.substr(begin, pos_ - begin));
+        t.text.assign(text_.substr(begin, pos_ - begin));
         t.number = to_double(digits);
         if (is_ident_start(peek())) {
             diags_.error(here(), "invalid suffix on number \"" + t.text + "\"");
