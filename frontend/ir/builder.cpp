@@ -24,8 +24,10 @@ struct Builder::Frame {
 
 Builder::Builder(Function& fn) : Builder(fn, fn.body) {}
 
-Builder::Builder(Function& fn, Region& into) : fn_(fn), root_(&into) {
-    types_ = value_types(fn);
+Builder::Builder(Function& fn, Region& into) : Builder(fn, into, value_types(fn)) {}
+
+Builder::Builder(Function& fn, Region& into, std::vector<Type> types)
+    : fn_(fn), root_(&into), types_(std::move(types)) {
     known_ = types_.size();
     frames_.push_back(std::make_unique<Frame>());
 }

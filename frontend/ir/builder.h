@@ -57,6 +57,8 @@ public:
     explicit Builder(Function& fn);
     // Appends to `into`, a region owned by fn (for passes that rebuild regions).
     Builder(Function& fn, Region& into);
+    // The same, with value_types(fn) already at hand (a pass that walked fn for it).
+    Builder(Function& fn, Region& into, std::vector<Type> types);
     ~Builder();
     Builder(const Builder&) = delete;
     Builder& operator=(const Builder&) = delete;

@@ -35,15 +35,13 @@ struct Escapes {
 };
 
 // Collects every well-formed escape with its path, and marks the loops whose condition
-// varies (in the same walk: most instructions are neither).
-void collect(const Region& r, const std::vector<Type>& types, std::vector<Open>& stack,
-             Escapes& out, Divergence& d, bool in_body) {
+// varies (in the same walk: most instructions are neither). With `record` (the same vector
+// as `types`), each result's type is written as the walk reaches it; a loop's condition is
+// read after its regions, where it is defined.
+void collect(const Region& r, const std::vector<Type>& types, std::vector<Type>* record,
+             std::vector<Open>& stack, Escapes& out, Divergence& d, bool in_body) {
     for (const Inst& i : r.insts) {
-        if (i.op == Opcode::Loop && !i.regions.empty() && !i.regions[0].empty()) {
-            const Inst& c = i.regions[0].insts.back();
-            if (c.op == Opcode::Cond && !c.ops.empty() && varying_value(types, c.ops[0]))
-                d.masked.insert(&i);
-        }
+        if (record && i.has_result() && i.result < record->size()) (*record)[i.result] = i.type;
         if (i.op == Opcode::Break || i.op == Opcode::Continue || i.op == Opcode::FnRet ||
             i.op == Opcode::Return) {
             Escape e{&i, nullptr, static_cast<uint32_t>(out.passed.size()), 0};
@@ -81,20 +79,25 @@ void collect(const Region& r, const std::vector<Type>& types, std::vector<Open>&
         }
         for (size_t k = 0; k < i.regions.size(); ++k) {
             stack.push_back({&i, static_cast<int>(k)});
-            collect(i.regions[k], types, stack, out, d, in_body);
+            collect(i.regions[k], types, record, stack, out, d, in_body);
             stack.pop_back();
+        }
+        if (i.op == Opcode::Loop && !i.regions.empty() && !i.regions[0].empty()) {
+            const Inst& c = i.regions[0].insts.back();
+            if (c.op == Opcode::Cond && !c.ops.empty() && varying_value(types, c.ops[0]))
+                d.masked.insert(&i);
         }
     }
 }
 
-} // namespace
 
-Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types) {
+Divergence analyze(const Function& fn, const std::vector<Type>& types,
+                   std::vector<Type>* record) {
     Divergence d;
     Escapes escapes;
     std::vector<Open> stack;
-    for (const Slot& s : fn.slots) collect(s.init, types, stack, escapes, d, false);
-    collect(fn.body, types, stack, escapes, d, true);
+    for (const Slot& s : fn.slots) collect(s.init, types, record, stack, escapes, d, false);
+    collect(fn.body, types, record, stack, escapes, d, true);
 
     auto target_masked = [&](const Escape& e) {
         return e.target ? d.is_masked(*e.target) : d.masked_return;
@@ -131,6 +134,17 @@ Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types
         if (d.is_masked(*e.inst))
             for (const Inst* c : escapes.between(e)) d.exits.insert(c);
     return d;
+}
+
+} // namespace
+
+Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types) {
+    return analyze(fn, types, nullptr);
+}
+
+Divergence analyze_divergence_and_types(const Function& fn, std::vector<Type>& types) {
+    types.assign(fn.next_value, kVoid);
+    return analyze(fn, types, &types);
 }
 
 } // namespace sljit::ir

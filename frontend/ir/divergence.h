@@ -34,6 +34,9 @@ struct Divergence {
 
 // `types` is indexed by value id (value_types(fn), or the analysis's current guess).
 Divergence analyze_divergence(const Function& fn, const std::vector<Type>& types);
+// The same with the types the instructions have: value_types(fn) is computed into `types`
+// in the same walk (for a pass that needs both).
+Divergence analyze_divergence_and_types(const Function& fn, std::vector<Type>& types);
 
 // Whether an if's condition is varying, given value types.
 bool varying_value(const std::vector<Type>& types, ValueId v);

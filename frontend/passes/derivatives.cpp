@@ -31,7 +31,7 @@ namespace sljit::passes::derivs {
 using namespace ir;
 
 Context::Context(Function& fn, Needs needs)
-    : fn_(fn), needs_(std::move(needs)), b_(fn, scratch_) {
+    : fn_(fn), needs_(std::move(needs)), b_(fn, scratch_, std::move(needs_.types)) {
     du_.assign(fn.next_value, kNoValue);
     dv_.assign(fn.next_value, kNoValue);
     replacement_.assign(fn.next_value, kNoValue);

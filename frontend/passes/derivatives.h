@@ -47,6 +47,7 @@ struct Needs {
     // String constants naming a projective space (screen, raster, NDC): a transform to or
     // from one is not affine.
     std::vector<ir::ValueId> projective_spaces;
+    std::vector<ir::Type> types; // value_types(fn), for the rewrite's builder
 };
 Needs find_needs(const ir::Function& fn);
 

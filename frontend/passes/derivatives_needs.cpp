@@ -86,6 +86,7 @@ public:
         : fn_(fn), defs_(fn.next_value, nullptr) {
         needs_.value.assign(fn.next_value, false);
         needs_.slot.assign(fn.slots.size(), false);
+        needs_.types.resize(fn.next_value);
     }
 
     Needs run() {
@@ -103,7 +104,10 @@ public:
 
 private:
     void index(const Inst& i) {
-        if (i.has_result() && i.result < defs_.size()) defs_[i.result] = &i;
+        if (i.has_result() && i.result < defs_.size()) {
+            defs_[i.result] = &i;
+            needs_.types[i.result] = i.type;
+        }
         if (i.op == Opcode::Store && i.slot < fn_.slots.size()) stored_.push_back({i.slot, i.ops[0]});
         if (i.op == Opcode::StoreElem && i.slot < fn_.slots.size())
             stored_.push_back({i.slot, i.ops[1]});

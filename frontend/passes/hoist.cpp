@@ -17,8 +17,8 @@ public:
     explicit Hoist(Function& fn) : fn_(fn) {
         // Masked-ness by loop ordinal (pre-order): hoisting moves no loop, so the ordinals
         // stay valid while instruction addresses do not.
-        std::vector<Type> types = value_types(fn);
-        Divergence d = analyze_divergence(fn, types);
+        std::vector<Type> types;
+        Divergence d = analyze_divergence_and_types(fn, types);
         walk(fn_, [&](const Inst& i) {
             if (i.op == Opcode::Loop) masked_.push_back(d.is_masked(i));
         });

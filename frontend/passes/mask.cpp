@@ -28,8 +28,7 @@ struct LoopSlots {
 class Masker {
 public:
     explicit Masker(Function& fn) : fn_(fn), orig_(detach_body(fn)) {
-        types_ = value_types(orig_);
-        d_ = analyze_divergence(orig_, types_);
+        d_ = analyze_divergence_and_types(orig_, types_);
         find_escape_effects();
     }
 

@@ -23,12 +23,14 @@ public:
             slot_varying_[s] = sl.kind == SlotKind::Local ? false : sl.type.varying;
             declared_uniform_[s] = !sl.type.varying;
         }
-        types_ = value_types(fn_);
-        for (Type& t : types_) t.varying = false;
-        // The divergence depends on the types of if and loop conditions only: it is
-        // recomputed when one of those changed, not every iteration.
-        is_condition_.assign(types_.size(), false);
+        // Values start uniform (value_types with every varying bit clear). The divergence
+        // depends on the types of if and loop conditions only: it is recomputed when one of
+        // those changed, not every iteration.
+        types_.assign(fn_.next_value, kVoid);
+        is_condition_.assign(fn_.next_value, false);
         walk(fn_, [&](const Inst& i) {
+            if (i.has_result() && i.result < types_.size())
+                types_[i.result] = i.type.with_varying(false);
             if ((i.op == Opcode::If || i.op == Opcode::Cond) && !i.ops.empty() &&
                 i.ops[0] < is_condition_.size())
                 is_condition_[i.ops[0]] = true;
