@@ -21,6 +21,7 @@ void X86Ops::begin_function() {
     scratch_bytes_ = 0;
     exit_ = new_label();
     vn_.forget_all(); // the registers of the function before are not this one's
+    dead_stores_.read_anywhere();
     ra_.frame_writes().clear();
 }
 
@@ -172,6 +173,7 @@ jit::Vec X86Ops::load(int32_t offset) {
     Vec v = new_vec();
     cc_.vmovups(v, frame(offset));
     ra_.frame_writes().loaded(v.id(), cc_.cursor(), offset, vec_bytes());
+    dead_stores_.read(offset, vec_bytes());
     const jit::Vec loaded = add(v);
     vn_.loaded(offset, vec_bytes(), ValueKind::Vec, loaded.id);
     return loaded;
@@ -180,6 +182,7 @@ jit::Vec X86Ops::load(int32_t offset) {
 void X86Ops::store(int32_t offset, jit::Vec v) {
     cc_.vmovups(frame(offset), vec(v));
     ra_.frame_writes().wrote(offset, vec_bytes());
+    dead_stores_.stored(cc_, cc_.cursor(), offset, vec_bytes());
     vn_.stored(offset, vec_bytes(), ValueKind::Vec, v.id);
 }
 
@@ -200,20 +203,20 @@ X86Ops::Vec X86Ops::blend_into_frame(int32_t offset, Vec old, Vec v, jit::Mask m
     }
     cc_.vmovups(frame(offset), merged);
     ra_.frame_writes().wrote(offset, vec_bytes());
+    dead_stores_.stored(cc_, cc_.cursor(), offset, vec_bytes());
     return merged;
 }
 
-void X86Ops::store_masked(int32_t offset, jit::Vec v, jit::Mask m) {
-    const Vec old = vec(load(offset));
-    const jit::Vec merged = add(blend_into_frame(offset, old, vec(v), m));
-    vn_.stored(offset, vec_bytes(), ValueKind::Vec, merged.id);
-}
+// The merge is a select, value-numbered: one value stored masked to several slots whose old
+// bits are the same register (a colour's components just zeroed) is blended once.
+void X86Ops::store_masked(int32_t offset, jit::Vec v, jit::Mask m) { store(offset, select(m, v, load(offset))); }
 
 jit::Mask X86Ops::load_mask(int32_t offset) {
     if (auto known = vn_.slot(offset, vec_bytes(), ValueKind::Mask)) return jit::Mask{*known};
     Vec v = new_vec();
     cc_.vmovups(v, frame(offset));
     ra_.frame_writes().loaded(v.id(), cc_.cursor(), offset, vec_bytes());
+    dead_stores_.read(offset, vec_bytes());
     jit::Mask loaded;
     if (avx512_) {
         KReg k = new_k();
@@ -235,6 +238,7 @@ void X86Ops::store_mask(int32_t offset, jit::Mask m) {
         cc_.vmovups(frame(offset), vmask(m));
     }
     ra_.frame_writes().wrote(offset, vec_bytes());
+    dead_stores_.stored(cc_, cc_.cursor(), offset, vec_bytes());
     vn_.stored(offset, vec_bytes(), ValueKind::Mask, m.id);
 }
 
@@ -242,15 +246,11 @@ void X86Ops::store_mask(int32_t offset, jit::Mask m) {
 // the merged register is the slot's new mask. AVX-512's would need a k register again: the
 // slot is reloaded instead.
 void X86Ops::store_mask_masked(int32_t offset, jit::Mask v, jit::Mask m) {
-    if (!avx512_) {
-        const Vec old = vmask(load_mask(offset));
-        const jit::Mask merged = add_vmask(blend_into_frame(offset, old, vmask(v), m));
-        vn_.stored(offset, vec_bytes(), ValueKind::Mask, merged.id);
-        return;
-    }
+    if (!avx512_) return store_mask(offset, mask_select(m, v, load_mask(offset)));
     Vec bits = new_vec(), old = new_vec();
     cc_.vpmovm2d(bits, kmask(v));
     cc_.vmovups(old, frame(offset));
+    dead_stores_.read(offset, vec_bytes());
     blend_into_frame(offset, old, bits, m);
     vn_.clobbered(offset, vec_bytes());
 }
@@ -260,6 +260,7 @@ jit::Ptr X86Ops::load_ptr(int32_t offset) {
     Gp p = new_gp();
     cc_.mov(p, qword_ptr(frame_, offset));
     ra_.frame_writes().loaded(p.id(), cc_.cursor(), offset, 8);
+    dead_stores_.read(offset, 8);
     const jit::Ptr loaded = add_ptr(p);
     vn_.loaded(offset, 8, ValueKind::Ptr, loaded.id);
     return loaded;
@@ -268,6 +269,7 @@ jit::Ptr X86Ops::load_ptr(int32_t offset) {
 void X86Ops::store_ptr(int32_t offset, jit::Ptr p) {
     cc_.mov(qword_ptr(frame_, offset), gp(p));
     ra_.frame_writes().wrote(offset, 8);
+    dead_stores_.stored(cc_, cc_.cursor(), offset, 8);
     vn_.stored(offset, 8, ValueKind::Ptr, p.id);
 }
 
@@ -290,10 +292,15 @@ jit::Label X86Ops::new_label() {
 void X86Ops::bind(jit::Label l) {
     cc_.bind(labels_[l.id]);
     vn_.forget_all();
+    dead_stores_.read_anywhere();
 }
-void X86Ops::jump(jit::Label l) { cc_.jmp(labels_[l.id]); }
+void X86Ops::jump(jit::Label l) {
+    dead_stores_.read_anywhere();
+    cc_.jmp(labels_[l.id]);
+}
 
 void X86Ops::branch_if_none(jit::Mask m, jit::Label l) {
+    dead_stores_.read_anywhere();
     if (avx512_) cc_.kortestw(kmask(m), kmask(m));
     else cc_.vptest(vmask(m), vmask(m));
     cc_.jz(labels_[l.id]);
@@ -308,6 +315,7 @@ void X86Ops::counter_reset(jit::Counter c) { cc_.xor_(counters_[c.id].r32(), cou
 
 void X86Ops::counter_step(jit::Counter c, int32_t limit_offset, jit::Label exceeded) {
     Gp n = counters_[c.id];
+    dead_stores_.read_anywhere(); // the limit, and the paths out
     cc_.inc(n);
     cc_.cmp(n, qword_ptr(frame_, limit_offset));
     cc_.ja(labels_[exceeded.id]);
@@ -317,6 +325,7 @@ void X86Ops::counter_step(jit::Counter c, int32_t limit_offset, jit::Label excee
 // is reused after it (what is, the allocator stores before the call and reloads).
 void X86Ops::call(const void* fn) {
     ra_.frame_writes().wrote_anywhere();
+    dead_stores_.read_anywhere();
     cc_.mov(rax, imm(fn));
     cc_.call(rax);
 }

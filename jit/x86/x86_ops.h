@@ -5,6 +5,7 @@
 #pragma once
 
 #include "jit/common/vector_ops.h"
+#include "jit/x86/dead_stores.h"
 #include "jit/x86/reg_alloc.h"
 #include "jit/x86/value_numbering.h"
 
@@ -28,6 +29,7 @@ public:
     void finish();
     // Ops and frame loads that value numbering replaced by an earlier value.
     uint32_t reused_values() const { return vn_.reuses(); }
+    uint32_t removed_stores() const { return dead_stores_.removed(); } // dead frame stores taken out
 
     void begin_function() override;
     void end_function() override;
@@ -172,6 +174,7 @@ private:
     std::vector<Gp> counters_;
     std::vector<asmjit::Label> labels_;
     ValueNumbering vn_{kReuseWindow};
+    DeadStores dead_stores_{avx512_ ? 64u : 32u};
 };
 
 } // namespace sljit::x86

@@ -46,6 +46,7 @@ jit::Vec X86Ops::elem_offsets(jit::Vec index, uint32_t count, uint32_t elem_byte
 // keeps it apart from the index and the mask, as the instruction requires.
 jit::Vec X86Ops::gather(int32_t base, jit::Vec offsets) {
     if (const Known k = known(offsets); k.kind == Known::Element) return load(base + int32_t(k.bits));
+    dead_stores_.read_anywhere();
     Vec d = new_vec();
     cc_.vxorps(d, d, d);
     Mem at = ptr(frame_, vec(offsets), 0, base);
@@ -65,6 +66,7 @@ void X86Ops::scatter(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask m) {
         else store(base + int32_t(k.bits), v);
         return;
     }
+    dead_stores_.read_anywhere(); // AVX2's lanes read their elements back
     if (avx512_) {
         KReg k = new_k();
         if (m.valid()) cc_.kmovw(k, kmask(m));
@@ -114,6 +116,7 @@ void X86Ops::scatter_lanes(int32_t base, jit::Vec offsets, jit::Vec v, jit::Mask
 // Pointer arrays are uniform: lane 0's offset, which has no lane term, selects the element.
 jit::Ptr X86Ops::load_ptr_indexed(int32_t base, jit::Vec offsets) {
     if (const Known k = known(offsets); k.kind == Known::Element) return load_ptr(base + int32_t(k.bits));
+    dead_stores_.read_anywhere();
     Gp off = new_gp();
     cc_.vmovd(off.r32(), vec(offsets).xmm());
     Gp p = new_gp();
@@ -123,6 +126,7 @@ jit::Ptr X86Ops::load_ptr_indexed(int32_t base, jit::Vec offsets) {
 
 void X86Ops::store_ptr_indexed(int32_t base, jit::Vec offsets, jit::Ptr p) {
     if (const Known k = known(offsets); k.kind == Known::Element) return store_ptr(base + int32_t(k.bits), p);
+    dead_stores_.read_anywhere();
     Gp off = new_gp();
     cc_.vmovd(off.r32(), vec(offsets).xmm());
     cc_.mov(qword_ptr(frame_, off, 0, base), gp(p));
