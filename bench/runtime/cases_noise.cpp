@@ -71,6 +71,14 @@ std::vector<ReportCase> noise_cases() {
             [](const float* a, float* r) { r[0] = ref::noise(f3(a)), r[1] = ref::noise(f3(a + 3)); },
             [](const float* a, double* r) { r[0] = ref::noise(d3(a)), r[1] = ref::noise(d3(a + 3)); }),
         make_case(
+            "noise 3-D triple", "noise3.f.ppp", box, 9, 3, &coords<9>,
+            [](const float* a, float* r) {
+                r[0] = ref::noise(f3(a)), r[1] = ref::noise(f3(a + 3)), r[2] = ref::noise(f3(a + 6));
+            },
+            [](const float* a, double* r) {
+                r[0] = ref::noise(d3(a)), r[1] = ref::noise(d3(a + 3)), r[2] = ref::noise(d3(a + 6));
+            }),
+        make_case(
             "color noise 3-D", "noise.c.p", box, 3, 3, &coords<3>,
             [](const float* a, float* r) {
                 F3 v = ref::noise_vec3(f3(a));

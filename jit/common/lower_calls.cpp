@@ -88,13 +88,14 @@ interp::BuiltinFn<float> space_matrix(const SpaceForm& form, const std::string& 
     };
 }
 
-// A float noise(P) call the pair kernel can take.
+// A float noise(P) call the pair and triple kernels can take.
 bool pairable_noise(const ir::Inst& i) {
     return i.op == ir::Opcode::Call && i.name == "noise.f.p" && i.slot_args.empty() && i.mask == ir::kNoValue &&
            i.has_result() && i.ops.size() == 1;
 }
 
-// How far after a noise call its partner may be (the unrolled fBm octave is ~8 instructions).
+// How far after a noise call (or its last partner) a partner may be (the unrolled fBm octave
+// is ~8 instructions).
 constexpr size_t kPairWindow = 24;
 
 // The instructions of r strictly between positions `first` and `second` that the argument
@@ -131,22 +132,27 @@ bool Lowering::lower_noise_pair(const ir::Inst& inst) {
     if (!block_code_ || !pairable_noise(inst)) return false;
     if (!noise_pairs_found_) {
         noise_pairs_found_ = true;
+        // Each partner is the first pairable call within kPairWindow after the call before it.
         std::function<void(const ir::Region&)> find = [&](const ir::Region& r) {
             std::unordered_set<const ir::Inst*> partners;
             for (size_t a = 0; a < r.insts.size(); ++a) {
                 for (const ir::Region& sub : r.insts[a].regions) find(sub);
                 if (!pairable_noise(r.insts[a]) || partners.count(&r.insts[a])) continue;
-                for (size_t b = a + 1; b < r.insts.size() && b <= a + kPairWindow; ++b) {
+                NoisePair pair;
+                for (size_t last = a, b = a + 1; b < r.insts.size() && b <= last + kPairWindow && pair.partners.size() < 2;
+                     ++b) {
                     if (!r.insts[b].regions.empty()) break;
                     if (!pairable_noise(r.insts[b])) continue;
-                    NoisePair pair;
-                    pair.partner = &r.insts[b];
-                    if (argument_ahead(r, a, b, pair.ahead)) {
-                        partners.insert(pair.partner);
-                        noise_pairs_.emplace(&r.insts[a], std::move(pair));
-                    }
-                    break;
+                    if (!argument_ahead(r, a, b, pair.ahead)) break;
+                    pair.partners.push_back(&r.insts[b]);
+                    last = b;
                 }
+                if (pair.partners.empty()) continue;
+                // In program order, once each (what a later partner needs the earlier may too).
+                std::sort(pair.ahead.begin(), pair.ahead.end());
+                pair.ahead.erase(std::unique(pair.ahead.begin(), pair.ahead.end()), pair.ahead.end());
+                partners.insert(pair.partners.begin(), pair.partners.end());
+                noise_pairs_.emplace(&r.insts[a], std::move(pair));
             }
         };
         find(fn_.body);
@@ -154,22 +160,30 @@ bool Lowering::lower_noise_pair(const ir::Inst& inst) {
     auto found = noise_pairs_.find(&inst);
     if (found == noise_pairs_.end() || !rt::target_supported(kernel_target_)) return false;
     const NoisePair& pair = found->second;
-    const ir::Inst& partner = *pair.partner;
-    if (partner.result < layout_.once.size() && layout_.once[partner.result].batch) return false;
-    rt::Kernel kernel = rt::find_kernel(kernel_target_, "noise2.f.pp", rt::Precision::Exact);
+    for (const ir::Inst* partner : pair.partners)
+        if (partner->result < layout_.once.size() && layout_.once[partner->result].batch) return false;
+    const int32_t points = int32_t(pair.partners.size()) + 1;
+    rt::Kernel kernel =
+        rt::find_kernel(kernel_target_, points == 2 ? "noise2.f.pp" : "noise3.f.ppp", rt::Precision::Exact);
     const int32_t lane = layout_.lane_bytes();
-    const int32_t out = (layout_.scratch + 6 * lane + 63) & ~63;
-    if (!kernel || uint32_t(out + 2 * lane - layout_.scratch) > layout_.scratch_bytes) return false;
+    const int32_t out = (layout_.scratch + 3 * points * lane + 63) & ~63;
+    if (!kernel || uint32_t(out + points * lane - layout_.scratch) > layout_.scratch_bytes) return false;
     for (const ir::Inst* i : pair.ahead) {
         lower_inst(*i);
         lowered_ahead_.insert(i);
     }
     spill_value(inst.ops[0], regs(inst.ops[0]).type, layout_.scratch);
-    spill_value(partner.ops[0], regs(partner.ops[0]).type, layout_.scratch + 3 * lane);
+    for (int32_t k = 1; k < points; ++k) {
+        const ir::Inst& partner = *pair.partners[size_t(k - 1)];
+        spill_value(partner.ops[0], regs(partner.ops[0]).type, layout_.scratch + 3 * k * lane);
+    }
     ops_.call_kernel(kernel, layout_.scratch, out);
     reload_result(inst, out);
-    reload_result(partner, out + lane);
-    lowered_ahead_.insert(&partner);
+    for (int32_t k = 1; k < points; ++k) {
+        const ir::Inst& partner = *pair.partners[size_t(k - 1)];
+        reload_result(partner, out + k * lane);
+        lowered_ahead_.insert(&partner);
+    }
     return true;
 }
 

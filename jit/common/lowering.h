@@ -122,8 +122,9 @@ private:
     void reload_result(const ir::Inst& inst, int32_t offset);
     // A pure call with a runtime kernel (runtime/simd/kernels.h): true when emitted.
     bool lower_kernel_call(const ir::Inst& inst);
-    // noise(P) paired with a later independent noise(P) of its region in one noise2.f.pp
-    // call (fBm octaves): the partner's argument computed ahead, the partner's result too.
+    // noise(P) grouped with one or two later independent noise(P) calls of its region in one
+    // noise2.f.pp or noise3.f.ppp call (fBm octaves): the partners' arguments computed
+    // ahead, their results too.
     bool lower_noise_pair(const ir::Inst& inst);
     // transform/vtransform/ntransform to a space, or from one to another, named by
     // constants: the matrix once per run (broadcast_run_matrix), then the matrix form's kernel.
@@ -167,11 +168,11 @@ private:
     bool uses_loop_limit_ = false;
     // random(): the interpreter's call-site index (ir::walk order, lighting bodies included).
     std::unordered_map<const ir::Inst*, int> random_sites_;
-    // lower_noise_pair: each first call's partner and the instructions between them that the
-    // partner's argument needs (found on first use). What went ahead is skipped once, in its
+    // lower_noise_pair: each first call's partners and the instructions between them that the
+    // partners' arguments need (found on first use). What went ahead is skipped once, in its
     // place: a region lowered again (an illuminance body, once per light) pairs again.
     struct NoisePair {
-        const ir::Inst* partner = nullptr;
+        std::vector<const ir::Inst*> partners; // one or two, in order
         std::vector<const ir::Inst*> ahead;
     };
     std::unordered_map<const ir::Inst*, NoisePair> noise_pairs_;

@@ -285,17 +285,16 @@ void noise_kernel(const float* in, float* out) {
     store_components<D, P>(c, out, std::make_index_sequence<Components>());
 }
 
-// `noise2.f.pp`: float noise of two points, in = P_a then P_b, out = noise(P_a) then
-// noise(P_b); two chains, so one point's multiplies fill the other's waits. The JIT calls it
-// for two independent noise(P) calls (fBm octaves); each chain has one call's bits.
-template <Precision P> void noise_pair_kernel(const float* in, float* out) {
-    const Corners<3> a = plain_corners<3>(in), b = plain_corners<3>(in + 3 * lanes());
-    const Corners<3>* const corners[] = {&a, &b};
-    VF result[2];
-    gradient_noise_chains<3, P, ref::kNoiseSeeds[0], ref::kNoiseSeeds[0]>(corners, result,
-                                                                         std::make_index_sequence<2>());
-    store_result(out, 0, result[0]);
-    store_result(out, 1, result[1]);
+// `noise2.f.pp` and `noise3.f.ppp`: float noise of N points, in = P_0, P_1, …, out =
+// noise(P_0), noise(P_1), …; N chains, so one point's multiplies fill the others' waits. The
+// JIT calls them for independent noise(P) calls (fBm octaves); each chain has one call's bits.
+template <Precision P, size_t... I> void noise_points_kernel(const float* in, float* out) {
+    const Corners<3> c[] = {plain_corners<3>(in + 3 * I * lanes())...};
+    const Corners<3>* const corners[] = {&c[I]...};
+    VF result[sizeof...(I)];
+    gradient_noise_chains<3, P, (void(I), ref::kNoiseSeeds[0])...>(corners, result,
+                                                                    std::index_sequence<I...>());
+    (store_result(out, I, result[I]), ...);
 }
 
 template <int D, bool Periodic> void add_forms(TargetTable& t, const char* name, const char* args) {
@@ -316,7 +315,10 @@ void add_noise_kernels(TargetTable& t) {
     add_forms<2, true>(t, "pnoise", "ffff");
     add_forms<3, true>(t, "pnoise", "pp");
     add_forms<4, true>(t, "pnoise", "pfpf");
-    add_named(t, "noise2", "pp", 'f', &noise_pair_kernel<Precision::Exact>, &noise_pair_kernel<Precision::Fast>);
+    add_named(t, "noise2", "pp", 'f', &noise_points_kernel<Precision::Exact, 0, 1>,
+              &noise_points_kernel<Precision::Fast, 0, 1>);
+    add_named(t, "noise3", "ppp", 'f', &noise_points_kernel<Precision::Exact, 0, 1, 2>,
+              &noise_points_kernel<Precision::Fast, 0, 1, 2>);
 }
 
 } // namespace sljit::rt::HWY_NAMESPACE

@@ -49,6 +49,11 @@ std::vector<NoiseForm> noise_forms() {
          [](const Point& a) {
              return Point{ref::noise(V3{a[0], a[1], a[2]}), ref::noise(V3{a[3], a[4], a[5]})};
          }},
+        {"noise3.f.ppp", 9, 3,
+         [](const Point& a) {
+             return Point{ref::noise(V3{a[0], a[1], a[2]}), ref::noise(V3{a[3], a[4], a[5]}),
+                          ref::noise(V3{a[6], a[7], a[8]})};
+         }},
         {"pnoise.f.ff", 2, 1, [](const Point& a) { return one(ref::pnoise(a[0], a[1])); }},
         {"pnoise.f.ffff", 4, 1,
          [](const Point& a) { return one(ref::pnoise(a[0], a[1], a[2], a[3])); }},
