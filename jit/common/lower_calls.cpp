@@ -88,10 +88,19 @@ interp::BuiltinFn<float> space_matrix(const SpaceForm& form, const std::string& 
     };
 }
 
-// A float noise(P) call the pair and triple kernels can take.
+// A float noise(P) or pnoise(P, period) call the pair and triple kernels can take.
 bool pairable_noise(const ir::Inst& i) {
-    return i.op == ir::Opcode::Call && i.name == "noise.f.p" && i.slot_args.empty() && i.mask == ir::kNoValue &&
-           i.has_result() && i.ops.size() == 1;
+    const size_t args = i.name == "noise.f.p" ? 1 : (i.name == "pnoise.f.pp" ? 2 : 0);
+    return i.op == ir::Opcode::Call && args && i.slot_args.empty() && i.mask == ir::kNoValue && i.has_result() &&
+           i.ops.size() == args;
+}
+
+// The kernel of `points` calls of `callee` in one: noise3.f.ppp, pnoise2.f.pppp, …
+std::string grouped_noise_kernel(const std::string& callee, int32_t points) {
+    const size_t dot = callee.find('.');
+    std::string args;
+    for (int32_t k = 0; k < points; ++k) args += callee.substr(dot + 3);
+    return callee.substr(0, dot) + std::to_string(points) + ".f." + args;
 }
 
 // How far after a noise call (or its last partner) a partner may be (the unrolled fBm octave
@@ -142,7 +151,7 @@ bool Lowering::lower_noise_pair(const ir::Inst& inst) {
                 for (size_t last = a, b = a + 1; b < r.insts.size() && b <= last + kPairWindow && pair.partners.size() < 2;
                      ++b) {
                     if (!r.insts[b].regions.empty()) break;
-                    if (!pairable_noise(r.insts[b])) continue;
+                    if (!pairable_noise(r.insts[b]) || r.insts[b].name != r.insts[a].name) continue;
                     if (!argument_ahead(r, a, b, pair.ahead)) break;
                     pair.partners.push_back(&r.insts[b]);
                     last = b;
@@ -163,19 +172,19 @@ bool Lowering::lower_noise_pair(const ir::Inst& inst) {
     for (const ir::Inst* partner : pair.partners)
         if (partner->result < layout_.once.size() && layout_.once[partner->result].batch) return false;
     const int32_t points = int32_t(pair.partners.size()) + 1;
-    rt::Kernel kernel =
-        rt::find_kernel(kernel_target_, points == 2 ? "noise2.f.pp" : "noise3.f.ppp", rt::Precision::Exact);
+    rt::Kernel kernel = rt::find_kernel(kernel_target_, grouped_noise_kernel(inst.name, points), rt::Precision::Exact);
     const int32_t lane = layout_.lane_bytes();
-    const int32_t out = (layout_.scratch + 3 * points * lane + 63) & ~63;
+    const int32_t args = int32_t(inst.ops.size()); // triples each: the point (and period)
+    const int32_t out = (layout_.scratch + 3 * args * points * lane + 63) & ~63;
     if (!kernel || uint32_t(out + points * lane - layout_.scratch) > layout_.scratch_bytes) return false;
     for (const ir::Inst* i : pair.ahead) {
         lower_inst(*i);
         lowered_ahead_.insert(i);
     }
-    spill_value(inst.ops[0], regs(inst.ops[0]).type, layout_.scratch);
-    for (int32_t k = 1; k < points; ++k) {
-        const ir::Inst& partner = *pair.partners[size_t(k - 1)];
-        spill_value(partner.ops[0], regs(partner.ops[0]).type, layout_.scratch + 3 * k * lane);
+    for (int32_t k = 0; k < points; ++k) {
+        const ir::Inst& call = k == 0 ? inst : *pair.partners[size_t(k - 1)];
+        for (int32_t j = 0; j < args; ++j)
+            spill_value(call.ops[size_t(j)], regs(call.ops[size_t(j)]).type, layout_.scratch + 3 * (k * args + j) * lane);
     }
     ops_.call_kernel(kernel, layout_.scratch, out);
     reload_result(inst, out);

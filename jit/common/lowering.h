@@ -122,9 +122,9 @@ private:
     void reload_result(const ir::Inst& inst, int32_t offset);
     // A pure call with a runtime kernel (runtime/simd/kernels.h): true when emitted.
     bool lower_kernel_call(const ir::Inst& inst);
-    // noise(P) grouped with one or two later independent noise(P) calls of its region in one
-    // noise2.f.pp or noise3.f.ppp call (fBm octaves): the partners' arguments computed
-    // ahead, their results too.
+    // noise(P) (pnoise(P, period)) grouped with one or two later independent calls of the same
+    // of its region in one noise2/noise3 (pnoise2/pnoise3) kernel call (fBm octaves): the
+    // partners' arguments computed ahead, their results too.
     bool lower_noise_pair(const ir::Inst& inst);
     // transform/vtransform/ntransform to a space, or from one to another, named by
     // constants: the matrix once per run (broadcast_run_matrix), then the matrix form's kernel.

@@ -285,11 +285,14 @@ void noise_kernel(const float* in, float* out) {
     store_components<D, P>(c, out, std::make_index_sequence<Components>());
 }
 
-// `noise2.f.pp` and `noise3.f.ppp`: float noise of N points, in = P_0, P_1, …, out =
-// noise(P_0), noise(P_1), …; N chains, so one point's multiplies fill the others' waits. The
-// JIT calls them for independent noise(P) calls (fBm octaves); each chain has one call's bits.
-template <Precision P, size_t... I> void noise_points_kernel(const float* in, float* out) {
-    const Corners<3> c[] = {plain_corners<3>(in + 3 * I * lanes())...};
+// `noise2.f.pp`, `noise3.f.ppp` (and `pnoise2.f.pppp`, `pnoise3.f.pppppp`): float noise
+// (pnoise) of N points, in = P_0 (then its period), P_1, …, out = noise(P_0), noise(P_1), …;
+// N chains, so one point's multiplies fill the others' waits. The JIT calls them for
+// independent calls (fBm octaves); each chain has one call's bits.
+template <Precision P, bool Periodic, size_t... I> void noise_points_kernel(const float* in, float* out) {
+    constexpr size_t kArgs = Periodic ? 6 : 3;
+    const Corners<3> c[] = {(Periodic ? periodic_corners<3>(in + kArgs * I * lanes())
+                                      : plain_corners<3>(in + kArgs * I * lanes()))...};
     const Corners<3>* const corners[] = {&c[I]...};
     VF result[sizeof...(I)];
     gradient_noise_chains<3, P, (void(I), ref::kNoiseSeeds[0])...>(corners, result,
@@ -315,10 +318,14 @@ void add_noise_kernels(TargetTable& t) {
     add_forms<2, true>(t, "pnoise", "ffff");
     add_forms<3, true>(t, "pnoise", "pp");
     add_forms<4, true>(t, "pnoise", "pfpf");
-    add_named(t, "noise2", "pp", 'f', &noise_points_kernel<Precision::Exact, 0, 1>,
-              &noise_points_kernel<Precision::Fast, 0, 1>);
-    add_named(t, "noise3", "ppp", 'f', &noise_points_kernel<Precision::Exact, 0, 1, 2>,
-              &noise_points_kernel<Precision::Fast, 0, 1, 2>);
+    add_named(t, "noise2", "pp", 'f', &noise_points_kernel<Precision::Exact, false, 0, 1>,
+              &noise_points_kernel<Precision::Fast, false, 0, 1>);
+    add_named(t, "noise3", "ppp", 'f', &noise_points_kernel<Precision::Exact, false, 0, 1, 2>,
+              &noise_points_kernel<Precision::Fast, false, 0, 1, 2>);
+    add_named(t, "pnoise2", "pppp", 'f', &noise_points_kernel<Precision::Exact, true, 0, 1>,
+              &noise_points_kernel<Precision::Fast, true, 0, 1>);
+    add_named(t, "pnoise3", "pppppp", 'f', &noise_points_kernel<Precision::Exact, true, 0, 1, 2>,
+              &noise_points_kernel<Precision::Fast, true, 0, 1, 2>);
 }
 
 } // namespace sljit::rt::HWY_NAMESPACE

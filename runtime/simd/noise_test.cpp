@@ -14,6 +14,7 @@ struct NoiseForm {
     int in;
     int out;
     std::function<Point(const Point&)> ref;
+    int points = 1; // the pnoise points in `in`, each its coordinates then its periods
 };
 
 Point one(float v) {
@@ -61,6 +62,19 @@ std::vector<NoiseForm> noise_forms() {
          [](const Point& a) {
              return one(ref::pnoise(V3{a[0], a[1], a[2]}, V3{a[3], a[4], a[5]}));
          }},
+        {"pnoise2.f.pppp", 12, 2,
+         [](const Point& a) {
+             return Point{ref::pnoise(V3{a[0], a[1], a[2]}, V3{a[3], a[4], a[5]}),
+                          ref::pnoise(V3{a[6], a[7], a[8]}, V3{a[9], a[10], a[11]})};
+         },
+         2},
+        {"pnoise3.f.pppppp", 18, 3,
+         [](const Point& a) {
+             return Point{ref::pnoise(V3{a[0], a[1], a[2]}, V3{a[3], a[4], a[5]}),
+                          ref::pnoise(V3{a[6], a[7], a[8]}, V3{a[9], a[10], a[11]}),
+                          ref::pnoise(V3{a[12], a[13], a[14]}, V3{a[15], a[16], a[17]})};
+         },
+         3},
         {"pnoise.f.pfpf", 8, 1,
          [](const Point& a) {
              return one(ref::pnoise(V3{a[0], a[1], a[2]}, a[3], V3{a[4], a[5], a[6]}, a[7]));
@@ -80,7 +94,7 @@ std::vector<NoiseForm> noise_forms() {
 // Periods: small integers and fractions (the usual case), below 1 (not periodic), and
 // huge or non-finite ones, which take the int64 path.
 std::vector<Point> periodic_points(const NoiseForm& f, int count, bool extremes) {
-    const int dims = f.in / 2;
+    const int dims = f.in / (2 * f.points);
     std::vector<Point> points = sample_points(f.in, count, -40.0f, 40.0f, extremes);
     std::mt19937 rng = make_rng();
     const float periods[] = {1.0f,
@@ -98,8 +112,9 @@ std::vector<Point> periodic_points(const NoiseForm& f, int count, bool extremes)
                              std::numeric_limits<float>::infinity()};
     std::uniform_int_distribution<size_t> pick(0, std::size(periods) - 1);
     for (Point& p : points)
-        for (int d = 0; d < dims; ++d)
-            p[size_t(dims + d)] = periods[pick(rng)];
+        for (int g = 0; g < f.points; ++g)
+            for (int d = 0; d < dims; ++d)
+                p[size_t(2 * dims * g + dims + d)] = periods[pick(rng)];
     return points;
 }
 
