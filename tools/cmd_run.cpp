@@ -241,7 +241,13 @@ int cmd_run(int argc, char** argv) {
                                                    : compile_for_backend(a.backend, linked, errors);
     for (const std::string& e : errors) std::fprintf(stderr, "sljit run: %s\n", e.c_str());
     if (!shader) return 1;
-    return shader->is_double() ? shade<double>(*shader, *fn, a, opts) : shade<float>(*shader, *fn, a, opts);
+    // printf's text goes to stdout, but to stderr when the CSV table does (kept parseable).
+    std::string printed;
+    if (a.csv_path.empty() && a.image_path.empty()) opts.print_output = &printed;
+    int status = shader->is_double() ? shade<double>(*shader, *fn, a, opts)
+                                     : shade<float>(*shader, *fn, a, opts);
+    std::fwrite(printed.data(), 1, printed.size(), stderr);
+    return status;
 }
 
 } // namespace sljit::cli

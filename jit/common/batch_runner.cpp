@@ -7,6 +7,7 @@
 #include "jit/common/light_runtime.h"
 #include "jit/common/run_state.h"
 #include "jit/interp/light_geometry.h"
+#include "jit/interp/print_order.h"
 #include "jit/interp/shader_io.h"
 
 #include <algorithm>
@@ -414,6 +415,7 @@ std::vector<std::string> run_program(const ShaderProgram& p, BlockFn init, Block
         for (int k = 0; k < c.comps; ++k) outputs.push_back({data + size_t(k) * n, c.offset + k * w * 4});
     }
 
+    interp::PrintOrder prints(options); // the blocks' printf texts, point by point at the end
     RunState st;
     st.program = &p;
     st.user_options = &options;

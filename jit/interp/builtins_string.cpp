@@ -1,10 +1,11 @@
 // String built-ins on uniform strings: printf, format, concat, match, shadername. printf with varying
-// arguments prints one line per active lane, in lane order.
+// arguments prints once per active lane, with only uniform ones once (as the first active
+// lane's text); print_order.h orders the texts point by point.
 #include "jit/interp/builtins.h"
+#include "jit/interp/print_order.h"
 
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <regex>
 
 namespace sljit::interp {
@@ -78,17 +79,12 @@ template <typename T> bool any_varying(const CallCtx<T>& c) {
 
 template <typename T> void add_string_builtins(BuiltinTable<T>& t) {
     t["printf.x.s_a"] = [](CallCtx<T>& c) {
-        std::string text;
-        if (any_varying(c)) {
-            for (uint32_t i = 0; i < c.lanes; ++i)
-                if (c.active(i)) text += format_lane(c, i);
-        } else {
-            bool some = false;
-            for (uint32_t i = 0; i < c.lanes && !some; ++i) some = c.active(i);
-            if (some) text = format_lane(c, 0);
+        const bool varying = any_varying(c);
+        for (uint32_t i = 0; i < c.lanes; ++i) {
+            if (!c.active(i)) continue;
+            PrintOrder::print(*c.options, c.options->first_point_index + i, format_lane(c, varying ? i : 0));
+            if (!varying) break;
         }
-        if (c.options->print_output) *c.options->print_output += text;
-        else std::cout << text << std::flush;
     };
     t["format.s.s_a"] = [](CallCtx<T>& c) { c.result->s[0] = format_lane(c, 0); };
     t["concat.s.ss_"] = [](CallCtx<T>& c) {

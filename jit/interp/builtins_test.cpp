@@ -183,7 +183,9 @@ TEST(Builtins, Strings) {
     RunOptions opts;
     opts.print_output = &text;
     ASSERT_TRUE(run(fn, b, opts).empty());
-    EXPECT_EQ(text, "abcd 1 7|[0.67 0.666667 1.33333 2]<p|p|>");
+    // Point by point (print_order.h): the uniform printfs are point 0's, the varying one
+    // only point 2's.
+    EXPECT_EQ(text, "abcd 1 7|<p|p|>[0.67 0.666667 1.33333 2]");
     EXPECT_EQ(b.find("Ci")->at(0, 1), 0.0f);
 }
 

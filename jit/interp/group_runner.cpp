@@ -3,6 +3,7 @@
 #include "jit/interp/group_runner.h"
 
 #include "jit/interp/light_geometry.h"
+#include "jit/interp/print_order.h"
 #include "jit/interp/shader_io.h"
 
 #include <set>
@@ -60,6 +61,10 @@ template <typename T> std::vector<std::string> GroupRunner<T>::run() {
     }
     if (!errors.empty()) return errors;
 
+    // Each stage's printf texts point by point. Initializers run while the stages are bound,
+    // before the first runs, so theirs go with the first stage's (for one shader that is
+    // what a JIT gives, which runs them in each block before the body).
+    PrintOrder prints(options_);
     const Stage* running = nullptr;
     try {
         for (Stage& s : stages_) {
@@ -75,6 +80,7 @@ template <typename T> std::vector<std::string> GroupRunner<T>::run() {
             if (s.fn->kind == ir::ShaderKind::Light) light_inputs_from_batch(*s.ex, batch_);
             s.ex->run_body();
             write_back(*s.ex, batch_);
+            prints.flush();
         }
     } catch (const ExecError& e) {
         errors.push_back("@" + running->fn->name + ": " + e.what());

@@ -57,6 +57,20 @@ bool parse_at(const std::string& text, AtExpectation& at) {
     return !at.values.empty();
 }
 
+// Where a backend's printf text first departs from the interpreter's: that line of each.
+std::string first_difference(const std::string& got, const std::string& want) {
+    size_t at = 0;
+    while (at < got.size() && at < want.size() && got[at] == want[at]) ++at;
+    size_t start = want.rfind('\n', at == 0 ? 0 : at - 1);
+    start = start == std::string::npos || at == 0 ? 0 : start + 1;
+    auto line = [&](const std::string& s) {
+        if (start >= s.size()) return std::string("(the end)");
+        return "\"" + s.substr(start, s.find('\n', start) - start) + "\"";
+    };
+    return "printf text differs at byte " + std::to_string(at) + ": " + line(got) +
+           ", the interpreter printed " + line(want) + "\n";
+}
+
 bool same(float a, float b, float tol) {
     if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
     if (tol == 0) return a == b;
@@ -191,16 +205,20 @@ std::string run_shader_test(const ir::Module& module, const RunSpec& spec, std::
         group.surface = GroupShader{fn, std::move(opts.params)};
         opts.params.clear();
     }
-    auto run_on = [&](const std::string& backend, Batch& batch) -> std::string {
+    // printf's text too: every backend must print the interpreter's, in its order.
+    auto run_on = [&](const std::string& backend, Batch& batch, std::string& printed) -> std::string {
         std::vector<std::string> errors;
         auto shader = spec.lights.empty() ? cli::compile_for_backend(backend, fn, errors)
                                           : cli::compile_group_for_backend(backend, group, errors);
-        if (shader) errors = shader->run(batch, opts);
+        interp::RunOptions with_output = opts;
+        with_output.print_output = &printed;
+        if (shader) errors = shader->run(batch, with_output);
         return errors.empty() ? "" : backend + ": " + errors.front() + "\n";
     };
 
     Batch oracle = cli::make_grid<float>(grid);
-    if (std::string e = run_on("interp", oracle); !e.empty()) return e;
+    std::string oracle_printed;
+    if (std::string e = run_on("interp", oracle, oracle_printed); !e.empty()) return e;
     std::string failures;
     for (const AtExpectation& at : spec.at) {
         const auto* var = oracle.find(at.var);
@@ -232,10 +250,12 @@ std::string run_shader_test(const ir::Module& module, const RunSpec& spec, std::
             continue;
         }
         Batch b = cli::make_grid<float>(grid);
-        if (std::string e = run_on(t, b); !e.empty()) {
+        std::string printed;
+        if (std::string e = run_on(t, b, printed); !e.empty()) {
             failures += e;
             continue;
         }
+        if (printed != oracle_printed) failures += t + ": " + first_difference(printed, oracle_printed);
         for (const std::string& var : spec.vars) failures += compare(t, var, b, oracle, grid, spec.tol);
     }
     return failures;
