@@ -6,6 +6,7 @@
 #include "frontend/ir/verifier.h"
 #include "frontend/link/link.h"
 #include "frontend/passes/passes.h"
+#include "frontend/passes/util.h"
 #include "frontend/pipeline.h"
 #include "jit/interp/interpreter.h"
 #include "tools/backends.h"
@@ -17,6 +18,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -226,6 +229,70 @@ ir::Function with_perturbed_constants(const ir::Function& fn, uint64_t salt, dou
             x = float(double(x) * (1 + amplitude * r));
         }
     });
+    return out;
+}
+
+// Calls whose results are whole numbers or flags by nature (indices, loop bounds, string
+// tests): moving them would move every lane, not show the ill-conditioned ones.
+bool whole_valued(const std::string& callee) {
+    static const std::set<std::string> kWhole = {"floor", "ceil", "round", "sign", "step",
+                                                 "match", "textureinfo", "random"};
+    return kWhole.count(callee.substr(0, callee.find('.'))) != 0;
+}
+
+// Every float or triple call result moved by up to `amplitude` relative (one factor per call
+// site): values equal in exact arithmetic but rounded apart in float (a colour space round
+// trip compared with its input, a spline at a knot, a YIQ colour of (1, 0, 0) against white)
+// then show their lanes ill-conditioned, which moving the inputs cannot, since both sides
+// move alike.
+ir::Function with_perturbed_calls(const ir::Function& fn, uint64_t salt, double amplitude) {
+    struct Move {
+        ir::ValueId product; // the moved copy the call's uses read instead
+        float factor;
+    };
+    ir::Function out = fn;
+    std::map<ir::ValueId, Move> moves; // by the call's result
+    uint64_t site = 0;
+    ir::walk(out, [&](ir::Inst& inst) {
+        if (!ir::is_call(inst.op) || !inst.has_result() || whole_valued(inst.name)) return;
+        if (inst.type.kind != ir::Kind::F32 && inst.type.kind != ir::Kind::V3) return;
+        uint64_t h = (salt * 0xC2B2AE3D27D4EB4Full) ^ ++site;
+        h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+        h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+        h ^= h >> 31;
+        double r = double(h >> 11) * 0x1.0p-53 * 2 - 1;
+        moves[inst.result] = {ir::kNoValue, float(1 + amplitude * r)};
+    });
+    if (moves.empty()) return out;
+    for (auto& [result, move] : moves) move.product = out.new_value();
+    std::vector<ir::ValueId> uses(out.next_value, ir::kNoValue);
+    for (const auto& [result, move] : moves) uses[result] = move.product;
+    passes::replace_values(out, uses); // before the products exist: they read the calls
+    std::function<void(ir::Region&)> insert = [&](ir::Region& r) {
+        std::vector<ir::Inst> insts;
+        insts.reserve(r.insts.size());
+        for (ir::Inst& inst : r.insts) {
+            for (ir::Region& sub : inst.regions) insert(sub);
+            auto m = ir::is_call(inst.op) && inst.has_result() ? moves.find(inst.result) : moves.end();
+            const ir::Type type = inst.type;
+            const ir::ValueId result = inst.result;
+            insts.push_back(std::move(inst));
+            if (m == moves.end()) continue;
+            const ir::ValueId k = out.new_value();
+            const size_t comps = size_t(ir::component_count(type.kind));
+            std::vector<float> factor(comps, m->second.factor);
+            insts.push_back(passes::make_const(k, ir::uniform(type.kind), std::move(factor)));
+            ir::Inst mul;
+            mul.op = ir::Opcode::FMul;
+            mul.type = type;
+            mul.ops = {result, k};
+            mul.result = m->second.product;
+            insts.push_back(std::move(mul));
+        }
+        r.insts = std::move(insts);
+    };
+    for (ir::Slot& slot : out.slots) insert(slot.init);
+    insert(out.body);
     return out;
 }
 
@@ -442,7 +509,8 @@ DiffResult run_differential(const std::string& source, const DiffOptions& option
     for (uint64_t salt = 1; salt <= uint64_t(options.perturbed_runs) && r.problems.empty(); ++salt) {
         double amplitude = salt % 2 ? 1e-6 : 1e-5;
         moved.push_back(perturbed(to_double(inputs), salt, amplitude));
-        ir::Function moved_fn = with_perturbed_constants(fn, salt, amplitude);
+        ir::Function moved_fn =
+            with_perturbed_calls(with_perturbed_constants(fn, salt, amplitude), salt, 1e-6);
         interp::RunOptions moved_ro = ro;
         for (auto& [name, m] : moved_ro.spaces) // the named spaces move too
             for (size_t k = 0; k < m.size(); ++k)

@@ -146,6 +146,19 @@ TEST(RandgenHarness, SetsAsideResidueOfTheGridSteps) {
     EXPECT_EQ(r.ill_conditioned, 3 * r.lanes / 9); // the three columns with s < 0.3
 }
 
+// The hue of an hsv -> hsl round trip equals its input only up to rounding, and clamp()
+// compares the two: moving the inputs moves both alike, moving the call's result shows the
+// lanes (seed 9007672).
+TEST(RandgenHarness, SetsAsideARoundTripComparedWithItsInput) {
+    DiffResult r = run_differential(
+        "surface trip() { color c = clamp(Os, color (0.05), color (1));\n"
+        "    Ci = s > 0.6 ? clamp(Os, ctransform(\"hsv\", \"hsl\", c), color (0.8, 0.43, 0.38))\n"
+        "                 : color (s); }", {});
+    EXPECT_TRUE(r.problems.empty()) << r.problems[0];
+    EXPECT_GT(r.ill_conditioned, 0u);
+    EXPECT_LE(r.ill_conditioned, 3 * r.lanes / 9); // within the three columns with s > 0.6
+}
+
 // A program whose outputs are mostly rounding noise is left out of float vs double as a
 // whole: the dot product of a cross product with one of its factors is 0 plus noise.
 TEST(RandgenHarness, SetsAsideAChaoticProgram) {
