@@ -84,7 +84,15 @@ std::shared_ptr<Macro> parse_define(const std::vector<Token>& toks, Diagnostics&
 
     // Copy every spelling the macro keeps into its own storage; views are made after the
     // last append so that growth cannot leave them dangling.
+    // Each container sized once: a compile defines its macros afresh.
+    size_t bytes = 0;
+    for (std::string_view p : params) bytes += p.size();
+    for (size_t j = i; j < toks.size(); ++j) bytes += toks[j].text.size();
+    m->storage.reserve(bytes);
+    m->params.reserve(params.size());
+    m->body.reserve(toks.size() - i);
     std::vector<std::pair<size_t, size_t>> where;
+    where.reserve(params.size() + toks.size() - i);
     for (std::string_view p : params) {
         where.push_back({m->storage.size(), p.size()});
         m->storage += p;
@@ -383,6 +391,7 @@ void Expander::substitute(const Macro& m, const Token& name, std::vector<std::ve
     std::vector<std::vector<Token>> expanded(args.size());
     std::vector<bool> done(args.size());
     const std::vector<MacroTok>& body = m.body;
+    out.reserve(out.size() + body.size()); // at least one token per body token, mostly
     size_t made = 0; // body tokens copied, counted in batches
     // The tokens one body element stands for: `raw` when it is an operand of ##.
     auto operand = [&](size_t& i, bool raw, std::vector<Token>& to) {
