@@ -164,11 +164,14 @@ void Lowering::run_light(uint32_t l, const std::vector<Vec>& position, const std
             ops_.store(lp.cache_reflection + int32_t(c) * lane, reflection[c]);
     }
 
-    // A fresh executor's state: every non-parameter slot zero, nothing lit, the region live.
-    // light_dir is read on lit lanes only (lower_illuminance), so it keeps what it had.
+    // A fresh executor's state: every non-parameter slot zero (its bytes, not the alignment
+    // after it, which nothing reads), nothing lit, the region live. light_dir is read on lit
+    // lanes only (lower_illuminance), so it keeps what it had.
     const int32_t base = lp.base;
     Vec zero = ops_.broadcast(0.0f);
-    for (int32_t at = int32_t(ll.params_end); at < ll.entry_mask; at += lane) ops_.store(base + at, zero);
+    for (const SlotStorage& s : ll.slots)
+        if (s.offset >= int32_t(ll.params_end))
+            for (int32_t at = 0; at < int32_t(s.bytes); at += lane) ops_.store(base + s.offset + at, zero);
     ops_.store_mask(base + ll.lit, ops_.mask_const(false));
     for (int c = 0; c < 3; ++c) ops_.store(base + ll.surface_point + c * lane, position[size_t(c)]);
     if (lp.uses_solar) {
