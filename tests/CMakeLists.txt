@@ -105,5 +105,18 @@ add_test(NAME cli/bench_json COMMAND sljit --bench ${SHADERS}/matte.sl --grid 9x
          --backend interp --json)
 set_tests_properties(cli/bench_json PROPERTIES PASS_REGULAR_EXPRESSION
     "\"name\": \"interp\", \"ir_to_code_us\": .*\"points_per_s\": [0-9]")
+# The calls each JIT backend hands to the interpreter's built-ins, listed by callee.
+if(TARGET sljit_x86)
+    add_test(NAME cli/bench_lists_fallback_calls COMMAND sljit --bench
+             ${PROJECT_SOURCE_DIR}/tests/filetests/builtins/random_forms.sl --grid 9x5 --repeat 1 --runs 1 --backend avx2)
+    set_tests_properties(cli/bench_lists_fallback_calls PROPERTIES PASS_REGULAR_EXPRESSION
+        "\navx2 calls through the interpreter: random\\.c\\., random\\.f\\., random\\.p\\.\n"
+        SKIP_REGULAR_EXPRESSION "this CPU has no avx2")
+    add_test(NAME cli/bench_json_fallback_calls COMMAND sljit --bench
+             ${PROJECT_SOURCE_DIR}/tests/filetests/builtins/random_forms.sl --grid 9x5 --repeat 1 --runs 1 --backend avx2 --json)
+    set_tests_properties(cli/bench_json_fallback_calls PROPERTIES PASS_REGULAR_EXPRESSION
+        "\"fallback_calls\": {\"random\\.c\\.\": 1, \"random\\.f\\.\": 1, \"random\\.p\\.\": 1}"
+        SKIP_REGULAR_EXPRESSION "this CPU has no avx2")
+endif()
 add_test(NAME cli/bench_unknown_backend COMMAND sljit --bench ${SHADERS}/matte.sl --backend nosuch)
 set_tests_properties(cli/bench_unknown_backend PROPERTIES WILL_FAIL TRUE)
