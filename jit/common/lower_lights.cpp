@@ -7,6 +7,7 @@
 // lights the same way.
 #include "jit/common/lowering.h"
 
+#include "jit/common/builtin_flags.h"
 #include "jit/common/group_layout.h"
 #include "jit/common/inline_trig.h"
 #include "jit/common/light_geometry_ops.h"
@@ -16,7 +17,9 @@
 #include "jit/interp/light_geometry.h"
 
 #include "frontend/passes/util.h"
+#include "shadeops/builtins.h"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
@@ -76,7 +79,52 @@ std::vector<Vec> caller_reflection(VectorOps& ops, const ShaderProgram& p, int32
     return r;
 }
 
+// Whether illuminance bodies may read L, Cl and Ol where each light left them instead of
+// copies in the surface's slots (lower_light_value_load): the surface reads them only in
+// bodies and never stores or passes them, each light runs once per block, and no message
+// passing (the surface's or a light's) reads the surface's frame.
+bool light_values_in_place(const ir::Function& fn, const ShaderProgram& p, bool read_in_bodies_only) {
+    if (!read_in_bodies_only || lights_may_rerun(fn)) return false;
+    std::vector<ir::SlotId> slots;
+    for (const char* name : {"L", "Cl", "Ol"})
+        if (ir::SlotId id = fn.find_slot(name); id != ir::kNoSlot) slots.push_back(id);
+    bool in_place = true;
+    auto check = [&](const ir::Inst& i) {
+        if ((i.op == ir::Opcode::Store || i.op == ir::Opcode::StoreElem) &&
+            std::find(slots.begin(), slots.end(), i.slot) != slots.end())
+            in_place = false;
+        for (const ir::SlotArg& a : i.slot_args)
+            if (std::find(slots.begin(), slots.end(), a.slot) != slots.end()) in_place = false;
+        if (ir::is_call(i.op) && i.name.rfind("lightsource.", 0) != 0 &&
+            (builtin_flags(i.name).value_or(0) & kMessage))
+            in_place = false;
+    };
+    ir::walk(fn, check);
+    for (const LightProgram& lp : p.lights) ir::walk(lp.program.fn, check);
+    return in_place;
+}
+
 } // namespace
+
+// A load of L, Cl or Ol in an illuminance body whose light's values are read in place: L
+// is the light's (light_dir_), Cl and Ol its slots after its run (zero without them).
+bool Lowering::lower_light_value_load(const ir::Inst& inst) {
+    if (!light_values_in_place_ || current_light_ < 0 || fn_.slots[inst.slot].type != ir::varying(Kind::V3))
+        return false;
+    const std::string& name = fn_.slots[inst.slot].name;
+    if (name == "L") {
+        set_vecs(inst, light_dir_);
+        return true;
+    }
+    if (name != "Cl" && name != "Ol") return false;
+    const LightProgram& lp = program_.lights[size_t(current_light_)];
+    const SlotStorage* from = light_v3(lp, name.c_str());
+    std::vector<Vec> v;
+    for (int c = 0; c < 3; ++c)
+        v.push_back(from ? ops_.load(lp.base + from->offset + c * layout_.lane_bytes()) : ops_.broadcast(0.0f));
+    set_vecs(inst, std::move(v));
+    return true;
+}
 
 bool Lowering::light_values_read_in_bodies_only(const ir::Function& fn) { return light_values_only_in_bodies(fn); }
 
@@ -243,9 +291,11 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
         cos_angle = cone_cosine(inst.ops[k + 1]);
     }
 
-    const SlotStorage* to_l = varying_v3(fn_, layout_, "L");
-    const SlotStorage* to_cl = varying_v3(fn_, layout_, "Cl");
-    const SlotStorage* to_ol = varying_v3(fn_, layout_, "Ol");
+    // Read in place, L, Cl and Ol need no copies.
+    const bool in_place = light_values_in_place(fn_, program_, light_values_local_);
+    const SlotStorage* to_l = in_place ? nullptr : varying_v3(fn_, layout_, "L");
+    const SlotStorage* to_cl = in_place ? nullptr : varying_v3(fn_, layout_, "Cl");
+    const SlotStorage* to_ol = in_place ? nullptr : varying_v3(fn_, layout_, "Ol");
     for (uint32_t l = 0; l < program_.lights.size(); ++l) {
         const LightProgram& lp = program_.lights[l];
         if (lp.ambient) continue;
@@ -291,7 +341,9 @@ void Lowering::lower_illuminance(const ir::Inst& inst) {
         current_light_ = int(l);
         light_dir_ = L;
         unit_light_dir_ = std::move(unit_l);
+        light_values_in_place_ = in_place;
         lower_region(inst.regions[0]);
+        light_values_in_place_ = false;
         light_mask_ = saved_mask;
         current_light_ = saved_light;
         light_dir_ = std::move(saved_dir);

@@ -21,6 +21,7 @@ Mask Lowering::store_mask(const ir::Inst& inst, const ir::Slot& slot) {
 
 void Lowering::lower_load(const ir::Inst& inst) {
     if (!in_range(fn_, inst.slot)) return fail("load of an unknown slot");
+    if (lower_light_value_load(inst)) return;
     const SlotStorage& st = layout_.slots[inst.slot];
     ValueRegs& v = def(inst);
     switch (inst.type.kind) {

@@ -146,6 +146,8 @@ private:
     // normalize() of a light's L inside its illuminance body: the unit L the cone test
     // computed (lower_illuminance), the same bits. True when it answered the call.
     bool lower_known_unit(const ir::Inst& inst);
+    // A load of L, Cl or Ol in that body read in place (lower_lights.cpp). True when it answered it.
+    bool lower_light_value_load(const ir::Inst& inst);
 
     ShaderProgram& program_;
     const ir::Function& fn_;
@@ -165,6 +167,8 @@ private:
     // L, Cl and Ol are read only inside illuminance bodies (on the lanes each light sets),
     // so illuminance may store them on every lane.
     bool light_values_local_ = false;
+    // In the body: L, Cl and Ol are read where the light left them (lower_light_value_load).
+    bool light_values_in_place_ = false;
     ir::ValueId cond_ = ir::kNoValue; // operand of the last `cond`
     Label loop_limit_;           // reached when a loop runs too long
     bool uses_loop_limit_ = false;
