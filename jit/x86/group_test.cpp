@@ -132,6 +132,29 @@ TEST(X86Group, RaceWorkloadWithThreePointLights) {
     expect_same(surface_with(tree_shader("bench/shaders/race/lambert_phong.sl"), lights), "lambert_phong");
 }
 
+// One illuminance whose body reads L, Cl and Ol after varying joins and a loop, where the
+// body reads them where each light left them (lower_light_value_load), not copies.
+TEST(X86Group, LightValuesReadInPlaceAfterJoins) {
+    GroupShader surface = text_shader(R"(
+        surface inplace(float Kd = 0.7) {
+            normal Nf = faceforward(normalize(N), I);
+            color diff = 0, spec = 0;
+            illuminance(P, Nf, PI / 2) {
+                float d = normalize(L) . Nf;
+                if (d > 0.5) {
+                    diff += Cl * d;
+                } else {
+                    spec += Cl * Ol + color(L . L);
+                }
+                float k;
+                for (k = 0; k < 3 * s; k += 1) spec += 0.1 * Cl;
+                diff += Cl * (normalize(L) . Nf) + Ol;
+            }
+            Ci = Kd * diff + spec;
+        })");
+    for (const auto& [name, lights] : light_sets()) expect_same(surface_with(surface, lights), "in place with " + name);
+}
+
 // Ci = (lights visited by illuminance(a, P), by illuminance(b, P)) + ambient().
 const char* kCounter = R"(
     surface counter(string a = ""; string b = "") {
