@@ -372,9 +372,9 @@ bool Lowering::lower_known_unit(const ir::Inst& inst) {
 }
 
 void Lowering::lower_call(const ir::Inst& inst) {
-    if (lower_known_unit(inst) || lower_inline_builtin(inst) || lower_inline_geometry(inst) || lower_stage_message(inst) ||
-        lower_kernel_call(inst) || lower_space_transform(inst) || lower_spline_kernel(inst) ||
-        lower_filterstep_kernel(inst))
+    if (lower_known_unit(inst) || lower_inline_builtin(inst) || lower_inline_geometry(inst) ||
+        lower_inline_color(inst) || lower_stage_message(inst) || lower_kernel_call(inst) ||
+        lower_space_transform(inst) || lower_spline_kernel(inst) || lower_filterstep_kernel(inst))
         return;
     const auto& table = interp::builtin_table<float>();
     auto it = table.find(inst.name);

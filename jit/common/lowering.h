@@ -143,6 +143,8 @@ private:
     bool lower_fresnel(const ir::Inst& inst);
     // Geometry built-ins composed of inline arithmetic (inline_geometry.cpp): ptlined.
     bool lower_inline_geometry(const ir::Inst& inst);
+    // ctransform to rgb from rgb or hsv named by constants (inline_color.cpp).
+    bool lower_inline_color(const ir::Inst& inst);
     // normalize() of a light's L inside its illuminance body: the unit L the cone test
     // computed (lower_illuminance), the same bits. True when it answered the call.
     bool lower_known_unit(const ir::Inst& inst);
