@@ -5,6 +5,7 @@
 #include "frontend/pipeline.h"
 #include "jit/interp/interpreter.h"
 #include "jit/x86/x86_jit.h"
+#include "tools/grid.h"
 
 #include <gtest/gtest.h>
 
@@ -97,9 +98,8 @@ inline std::string differential(const ir::Function& fn, Target t, const Batch& b
     }
     if (!ea.empty()) return "";
     std::string d = compare_batches(a, b, tolerance);
-    // The interpreter prints a varying printf for every point before the next statement;
-    // blocks print their W points per statement. Same lines, another order: compare sorted.
-    if (sorted_lines(out_a) != sorted_lines(out_b)) d += "printf output differs:\n interp: " + out_a.substr(0, 200) + "\n jit: " + out_b.substr(0, 200) + "\n";
+    // Every backend writes printf's text point by point (jit/interp/print_order.h): exactly.
+    if (out_a != out_b) d += "printf output differs:\n interp: " + out_a.substr(0, 200) + "\n jit: " + out_b.substr(0, 200) + "\n";
     return d;
 }
 
@@ -110,6 +110,22 @@ template <size_t N> void expect_bit_exact(const char* const (&sources)[N], Targe
     for (const char* src : sources) {
         ir::Function fn = compile_shader(src);
         EXPECT_EQ(differential(fn, t, batch, {}, 0), "") << src;
+    }
+}
+
+// Each shader of `sources` through the interpreter and every target this CPU has, bit for
+// bit, on 91 points (a tail of 3 lanes on AVX2, 11 on AVX-512) and on 48 (whole blocks).
+template <size_t N> void expect_shaders_match_interpreter(const char* const (&sources)[N]) {
+    for (const char* source : sources) {
+        ir::Function fn = compile_shader(source);
+        for (Target t : kTargets) {
+            if (!cpu_has(t)) continue;
+            for (cli::GridSize size : {cli::GridSize{13, 7}, cli::GridSize{16, 3}}) {
+                Batch grid = cli::make_grid<float>(size);
+                EXPECT_EQ(differential(fn, t, grid, {}, 0), "")
+                    << fn.name << " on " << target_name(t) << ", " << size.width << "x" << size.height;
+            }
+        }
     }
 }
 

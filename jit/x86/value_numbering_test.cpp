@@ -203,16 +203,7 @@ const char* const kShaders[] = {
 };
 
 TEST(ValueNumberingShaders, MatchTheInterpreter) {
-    for (const char* source : kShaders) {
-        ir::Function fn = compile_shader(source);
-        for (Target t : kTargets) {
-            if (!cpu_has(t)) continue;
-            for (cli::GridSize size : {cli::GridSize{13, 7}, cli::GridSize{16, 3}}) {
-                Batch grid = cli::make_grid<float>(size);
-                EXPECT_EQ(differential(fn, t, grid, {}, 0), "") << fn.name << " on " << target_name(t);
-            }
-        }
-    }
+    expect_shaders_match_interpreter(kShaders);
 }
 
 } // namespace
