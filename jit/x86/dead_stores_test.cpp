@@ -3,6 +3,7 @@
 // in straight-line code, bit for bit against the float interpreter.
 #include "jit/x86/dead_stores.h"
 
+#include "jit/x86/ops_on_builder.h"
 #include "jit/x86/test_support.h"
 #include "jit/x86/x86_ops.h"
 #include "tools/grid.h"
@@ -81,17 +82,7 @@ TEST_F(DeadStoreTable, ReadOfOtherBytesKeepsItDead) {
 }
 
 // The emitter on a real Builder, for each target.
-class X86OpsDeadStores : public ::testing::TestWithParam<bool> {
-protected:
-    X86OpsDeadStores() {
-        code_.init(asmjit::Environment::host());
-        code_.attach(&cc_);
-        ops_.begin_function();
-    }
-    asmjit::CodeHolder code_;
-    asmjit::x86::Builder cc_;
-    X86Ops ops_{cc_, GetParam()};
-};
+class X86OpsDeadStores : public X86OpsOnBuilder {};
 
 TEST_P(X86OpsDeadStores, OverwrittenSlotsLoseTheirStores) {
     const int32_t slot = ops_.width() * 4;

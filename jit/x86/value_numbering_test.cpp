@@ -4,6 +4,7 @@
 // float interpreter.
 #include "jit/x86/value_numbering.h"
 
+#include "jit/x86/ops_on_builder.h"
 #include "jit/x86/test_support.h"
 #include "jit/x86/x86_ops.h"
 #include "tools/grid.h"
@@ -94,18 +95,8 @@ TEST(ValueNumbering, FramePlaceOutOfReachIsReloaded) {
     EXPECT_EQ(vn.slot(0, 32, ValueKind::Vec), std::nullopt);
 }
 
-// The emitter on a real Builder, for each target (code generation needs no CPU support).
-class X86OpsNumbering : public ::testing::TestWithParam<bool> {
-protected:
-    X86OpsNumbering() {
-        code_.init(asmjit::Environment::host());
-        code_.attach(&cc_);
-        ops_.begin_function();
-    }
-    asmjit::CodeHolder code_;
-    asmjit::x86::Builder cc_;
-    X86Ops ops_{cc_, GetParam()};
-};
+// The emitter on a real Builder, for each target.
+class X86OpsNumbering : public X86OpsOnBuilder {};
 
 TEST_P(X86OpsNumbering, IdenticalOpsAndConstantsShareARegister) {
     jit::Vec a = ops_.load(0), b = ops_.load(64);
